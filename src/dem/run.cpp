@@ -77,7 +77,6 @@ void write_params(io::H5File& f, const System& s) {
   f.attr("/params", "lx", s.box().lx);
   f.attr("/params", "ly", s.box().ly);
   f.attr("/params", "skin", s.neighbour().skin);
-  f.attr("/params", "sort_every", static_cast<long long>(s.neighbour().sort_every));
   f.attr("/params", "gx", s.gravity().x);
   f.attr("/params", "gy", s.gravity().y);
   f.attr("/params", "gz", s.gravity().z);

@@ -196,11 +196,18 @@ TEST(DemRun, SmallChuteReachesASteadyState) {
   // range of a 6 d layer for mu_p = 0.5, e = 0.8): the flow accelerates, then its mean velocity and
   // kinetic energy level off. Below 512 grains the code runs serially, so this test gives the same
   // bits on any machine with the same compiler.
+  //
+  // A box this small fluctuates: 50-time-unit means of u wander by up to 9% at 25-27 deg, and the
+  // least-squares slope over 150 units is +-16% of u (measured at 25, 27, 29, 31 deg: all steady in
+  // this box). Steady is therefore judged against the start: the late acceleration (slope over
+  // t = 100..400) must be below 2% of the acceleration of the first 10 time units (measured: 0.5%
+  // at 27 deg, 0.1% at 25 deg; a flow that keeps accelerating, like the 37 deg PRL box, keeps a
+  // third of it), with every 50-unit mean of u within 15% of the late mean.
   const std::string base8 = (workdir() / "base8.h5").string();
   ASSERT_EQ(run({"dem", "base", kCase, "-dem_lx", "8", "-dem_ly", "8", "-output", base8}, "base8.log"), 0);
   const std::string out = (workdir() / "steady.h5").string();
   ASSERT_EQ(run({"dem", "run", kCase, "-dem_lx", "8", "-dem_ly", "8", "-dem_n", "380", "-dem_theta", "27",
-                 "-dem_base_file", base8, "-output", out, "-dem_t_end", "300", "-dem_checkpoint_dt", "0",
+                 "-dem_base_file", base8, "-output", out, "-dem_t_end", "400", "-dem_checkpoint_dt", "0",
                  "-dem_series_dt", "1"},
                 "steady.log"),
             0)
@@ -209,25 +216,29 @@ TEST(DemRun, SmallChuteReachesASteadyState) {
   const auto t = f.read_doubles("/series/t"), ke = f.read_doubles("/series/kinetic_energy"),
              u = f.read_doubles("/series/ux"), h = f.read_doubles("/series/flow_height"),
              ov = f.read_doubles("/series/max_overlap");
-  ASSERT_GE(t.size(), 299u);
+  ASSERT_GE(t.size(), 399u);
   auto mean = [](const std::vector<double>& v, std::size_t a, std::size_t b) {
     double s = 0;
     for (std::size_t i = a; i < b; ++i) s += v[i];
     return s / (b - a);
   };
-  const std::size_t e = t.size();
-  const double u0 = mean(u, 0, 20), u1 = mean(u, e - 150, e - 75), u2 = mean(u, e - 75, e);
-  const double k1 = mean(ke, e - 150, e - 75), k2 = mean(ke, e - 75, e);
-  // least-squares slope of u over the last 150 time units
+  const std::size_t a = 100, e = 400;
+  const double a_early = mean(u, 5, 10) / 7.5;  // mean u over t = 5..10 over the mean time
+  const double u_late = mean(u, a, e), k1 = mean(ke, a, 250), k2 = mean(ke, 250, e);
   double st = 0, su = 0, stt = 0, stu = 0;
-  for (std::size_t i = e - 150; i < e; ++i) st += t[i], su += u[i], stt += t[i] * t[i], stu += t[i] * u[i];
-  const double slope = (150 * stu - st * su) / (150 * stt - st * st);
-  std::printf("steady: u %.4f (start) %.4f -> %.4f, KE/N %.4f -> %.4f, du/dt %.2e, h %.3f\n", u0, u1, u2, k1, k2,
-              slope, mean(h, e - 75, e));
-  EXPECT_GT(u2, 0.5) << "flowing";
-  EXPECT_NEAR(u2 / u1, 1.0, 0.1);
+  const double m = static_cast<double>(e - a);
+  for (std::size_t i = a; i < e; ++i) st += t[i], su += u[i], stt += t[i] * t[i], stu += t[i] * u[i];
+  const double slope = (m * stu - st * su) / (m * stt - st * st);
+  double wlo = 1e300, whi = 0;
+  for (std::size_t w = a; w < e; w += 50) wlo = std::min(wlo, mean(u, w, w + 50)), whi = std::max(whi, mean(u, w, w + 50));
+  std::printf("steady: early acceleration %.3e, late du/dt %.2e (ratio %.4f), u %.4f (50-unit means %.4f..%.4f), "
+              "KE/N %.4f -> %.4f, h %.3f\n",
+              a_early, slope, std::fabs(slope) / a_early, u_late, wlo, whi, k1, k2, mean(h, a, e));
+  EXPECT_GT(u_late, 0.5) << "flowing";
+  EXPECT_LT(std::fabs(slope), 0.02 * a_early) << "still accelerating";
+  EXPECT_GT(wlo, 0.85 * u_late);
+  EXPECT_LT(whi, 1.15 * u_late);
   EXPECT_NEAR(k2 / k1, 1.0, 0.2);
-  EXPECT_LT(std::fabs(slope) * 150, 0.15 * u2) << "still accelerating";
-  EXPECT_GT(mean(h, e - 75, e), 4.0);
+  EXPECT_GT(mean(h, a, e), 4.0);
   for (double o : ov) EXPECT_LT(o, 0.01);
 }

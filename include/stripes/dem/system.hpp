@@ -49,11 +49,10 @@ struct Box {
 };
 
 struct NeighbourParams {
-  double skin = 0.15;   // Verlet skin [d]; rebuild when a grain has moved skin/2
-  int sort_every = 20;  // spatial sort of the arrays every this many rebuilds (0: never)
+  double skin = 0.15;  // Verlet skin [d]; rebuild when a grain has moved skin/2
 };
 
-// A pair of the neighbour list (array indices; the spring is in System::shear()).
+// A pair of the neighbour list (array indices, i < j; the spring is in System::shear()).
 struct Pair {
   std::int32_t i, j;
 };
@@ -82,7 +81,8 @@ class System {
     for (long s = 0; s < nsteps; ++s) step();
   }
 
-  // State (arrays are in the current, spatially sorted order; tag() maps to the original order).
+  // State. The arrays are sorted by neighbour cell at every list build (tag() maps to the order of
+  // addition): index order is spatial order, so a grain's partners lie nearby in memory.
   const std::vector<V3>& x() const { return x_; }
   const std::vector<V3>& v() const { return v_; }
   const std::vector<V3>& w() const { return w_; }
@@ -136,11 +136,18 @@ class System {
   void restore(const State& s);  // rebuilds the same list from xref; history copied
 
  private:
-  void rebuild(bool allow_sort);
-  void build_list();
+  // Linked cells of side >= d + skin over the box and the height of the grains (z-major).
+  struct Cells {
+    int nx = 0, ny = 0, nz = 0;
+    double cx = 0, cy = 0, cz = 0, z0 = 0;
+  };
+  void rebuild();
+  void bin(const std::vector<V3>& pos);  // cells_, cstart_ and perm_ (new -> old) for `pos`
+  void build_list();                     // from xref_, which must be in cell order
+  void hand_over_springs();              // old list (old indices) -> new list, through perm_
+  void set_split(int threads);           // split_: equal estimated work per thread
+  int threads() const;
   void forces(bool kick);  // kick: also the closing half kick (fused, one parallel region)
-  void pack();
-  void wrap_and_sort(bool sort);
 
   ContactParams cp_;
   Derived d_;
@@ -154,29 +161,28 @@ class System {
   std::vector<std::int64_t> tag_;
   std::vector<std::uint8_t> frozen_;
 
-  // half list, CSR by first particle
+  // half list, CSR by first grain
   std::vector<std::int32_t> start_;  // size n+1
   std::vector<Pair> pairs_;
-  std::vector<V3> shear_, pf_;  // per pair: tangential spring, force on i (if kept)
+  std::vector<V3> shear_, pf_;        // per pair: tangential spring, force on i (if kept)
+  std::vector<std::uint8_t> touch_;   // per pair: 1 if the spring may be non-zero (was in contact)
   bool keep_pair_forces_ = false;
   struct Remote {
     std::int32_t j;
     V3 f, t;
   };
   std::vector<std::vector<Remote>> remote_;  // per thread: reactions on other threads' grains
-  struct Packed {
-    V3 x, v, w;
-    double frozen_mass;  // m for a frozen grain, else 0
-  };
-  std::vector<Packed> packed_;  // per grain, refreshed at each force evaluation
-  std::vector<std::size_t> split_;  // per thread: first grain of its range in the force loop
-  // neighbour-build work arrays, kept to avoid reallocation
-  std::vector<std::int32_t> ws_cstart_, ws_cl_, ws_cell_, ws_fill_;
-  std::vector<V3> ws_xs_;
-  std::vector<double> ws_work_;
-  std::vector<std::uint8_t> ws_fs_;
-  std::vector<std::vector<Pair>> ws_buf_;
-  std::vector<std::int32_t> old_start_;  // the previous list, for the history hand-over
+  std::vector<double> work_;         // per grain: estimated force work, from the last build
+  std::vector<std::size_t> split_;   // per thread: first grain of its range (drift and forces)
+  Cells cells_;
+  std::vector<std::int32_t> cstart_, cell_, perm_;  // cell ranges, cell of each grain, sort order
+  // work arrays kept between builds (no allocation and page faults on the way)
+  std::vector<std::vector<Pair>> ws_buf_;  // per thread: the pairs of its grains
+  std::vector<std::int32_t> ws_fill_;
+  std::vector<V3> ws_v3_;
+  std::vector<std::int64_t> ws_tag_;
+  std::vector<std::uint8_t> ws_fr_;
+  std::vector<std::int32_t> old_start_;             // the previous list, for the spring hand-over
   std::vector<Pair> old_pairs_;
   std::vector<V3> old_shear_;
 

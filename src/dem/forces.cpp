@@ -1,0 +1,279 @@
+// Forces and the contact law.
+//
+// Thread t owns the grains [i0, i1) (split_: a contiguous range of the cell-sorted arrays with
+// equal estimated work) and evaluates their pairs once (half list, Newton's third law). A reaction on a grain it
+// owns is added at once; a reaction on another thread's grain goes to a small buffer, which the
+// owner adds after a barrier, buffers taken in thread order. No atomics: the summation order is a
+// function of the thread count only, so a run is bitwise reproducible for a given thread count
+// (and with one thread is exactly the serial algorithm).
+//
+// The pairs in contact are gathered into batches (structure of arrays) and the contact law runs
+// over a batch as one branch-free loop that the compiler vectorises; it is compiled for AVX-512,
+// AVX2 and baseline x86-64 and picked at run time. Strict ISO C++ (no -ffast-math, no FP
+// contraction) keeps every lane's arithmetic exactly the scalar one: same bits on every machine.
+
+//
+// Two stages per batch: the distance test of every listed pair writes only what it needs (pair,
+// separation) into the next batch slot, which only a contact keeps; the velocities, spins and
+// springs are gathered for the contacts alone. A pair that is not in contact forgets its spring
+// (touch_ marks the ones that may hold one, so the others cost no store).
+#include <omp.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "detail.hpp"
+#include "stripes/dem/system.hpp"
+
+namespace stripes::dem {
+
+using detail::operator*;
+
+namespace {
+
+constexpr int kBatch = 64;
+
+struct Batch {
+  int n = 0;
+  std::int32_t k[kBatch], i[kBatch], j[kBatch];
+  double dx[kBatch], dy[kBatch], dz[kBatch], rsq[kBatch], meff[kBatch];
+  double vx[kBatch], vy[kBatch], vz[kBatch];  // v_i - v_j, then the contact-point tangential velocity
+  double wx[kBatch], wy[kBatch], wz[kBatch];  // w_i + w_j
+  double sx[kBatch], sy[kBatch], sz[kBatch];  // tangential spring: in, then out
+  double r[kBatch], rinv[kBatch], ccel[kBatch], fs2[kBatch], fsm[kBatch], fn[kBatch];
+  double had[kBatch];  // 1: the spring was non-zero before projection
+  double fx[kBatch], fy[kBatch], fz[kBatch], tx[kBatch], ty[kBatch], tz[kBatch], ov[kBatch];
+};
+
+struct Law {
+  double kn, kt, mu, gn, gt, dt, R, c_over_kt;
+};
+
+// Square roots of a batch: SSE2 (baseline x86-64) two at a time. std::sqrt in a loop would keep
+// the vectoriser off the whole loop (errno); the instruction is correctly rounded either way.
+inline void sqrt_batch(double* out, const double* in, int n) {
+#if defined(__SSE2__)
+  int q = 0;
+  for (; q + 2 <= n; q += 2) _mm_storeu_pd(out + q, _mm_sqrt_pd(_mm_loadu_pd(in + q)));
+  for (; q < n; ++q) out[q] = std::sqrt(in[q]);
+#else
+  for (int q = 0; q < n; ++q) out[q] = std::sqrt(in[q]);
+#endif
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define STRIPES_DEM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define STRIPES_DEM_CLONES
+#endif
+
+// Part 1: normal force, tangential spring increment and projection, trial tangential force.
+STRIPES_DEM_CLONES void law_part1(Batch& b, const Law& L) {
+  const int n = b.n;
+#pragma omp simd
+  for (int q = 0; q < n; ++q) {
+    const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q], meff = b.meff[q];
+    const double r = b.r[q], rinv = 1.0 / r, rsqinv = rinv * rinv;
+    const double vrx = b.vx[q], vry = b.vy[q], vrz = b.vz[q];
+    const double vnn = vrx * dx + vry * dy + vrz * dz;
+    const double vnx = dx * vnn * rsqinv, vny = dy * vnn * rsqinv, vnz = dz * vnn * rsqinv;
+    // contact-point relative velocity: v_t + del x (R (w_i + w_j)) / r
+    const double wrx = L.R * b.wx[q] * rinv, wry = L.R * b.wy[q] * rinv, wrz = L.R * b.wz[q] * rinv;
+    const double vtx = vrx - vnx + (dy * wrz - dz * wry);
+    const double vty = vry - vny + (dz * wrx - dx * wrz);
+    const double vtz = vrz - vnz + (dx * wry - dy * wrx);
+    // normal force per unit separation (spring + dashpot)
+    const double ccel = L.kn * (1.0 - r) * rinv - meff * L.gn * vnn * rsqinv;
+    // tangential spring: integrate, then project on the tangent plane
+    double sx = b.sx[q] + vtx * L.dt, sy = b.sy[q] + vty * L.dt, sz = b.sz[q] + vtz * L.dt;
+    b.had[q] = (sx != 0.0 || sy != 0.0 || sz != 0.0) ? 1.0 : 0.0;
+    const double sdn = (sx * dx + sy * dy + sz * dz) * rsqinv;
+    sx -= sdn * dx, sy -= sdn * dy, sz -= sdn * dz;
+    const double cg = meff * L.gt;
+    const double fsx = -(L.kt * sx + cg * vtx), fsy = -(L.kt * sy + cg * vty), fsz = -(L.kt * sz + cg * vtz);
+    b.fs2[q] = fsx * fsx + fsy * fsy + fsz * fsz;
+    b.fn[q] = L.mu * std::fabs(ccel * r);
+    b.sx[q] = sx, b.sy[q] = sy, b.sz[q] = sz;
+    b.vx[q] = vtx, b.vy[q] = vty, b.vz[q] = vtz;
+    b.ccel[q] = ccel, b.rinv[q] = rinv;
+  }
+}
+
+// Part 2: Coulomb's limit (slide, and cut the spring back to it), forces and torques.
+STRIPES_DEM_CLONES void law_part2(Batch& b, const Law& L) {
+  const int n = b.n;
+#pragma omp simd
+  for (int q = 0; q < n; ++q) {
+    const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q], meff = b.meff[q], rinv = b.rinv[q];
+    const double vtx = b.vx[q], vty = b.vy[q], vtz = b.vz[q];
+    double sx = b.sx[q], sy = b.sy[q], sz = b.sz[q];
+    const double cg = meff * L.gt;
+    double fsx = -(L.kt * sx + cg * vtx), fsy = -(L.kt * sy + cg * vty), fsz = -(L.kt * sz + cg * vtz);
+    const double fn = b.fn[q];
+    const bool slide = b.fs2[q] > fn * fn;
+    const double had = b.had[q];
+    const double a = fn / b.fsm[q];  // used only when sliding, and then fsm > 0
+    const double c = meff * L.c_over_kt;
+    const double nsx = a * (sx + c * vtx) - c * vtx, nsy = a * (sy + c * vty) - c * vty,
+                 nsz = a * (sz + c * vtz) - c * vtz;
+    const double cut = slide ? had : 0.0;  // slide with a spring: cut it back to the limit
+    sx = cut != 0.0 ? nsx : sx;
+    sy = cut != 0.0 ? nsy : sy;
+    sz = cut != 0.0 ? nsz : sz;
+    const double scale = slide ? (had != 0.0 ? a : 0.0) : 1.0;
+    fsx *= scale, fsy *= scale, fsz *= scale;
+    b.sx[q] = sx, b.sy[q] = sy, b.sz[q] = sz;
+    const double ccel = b.ccel[q];
+    b.fx[q] = dx * ccel + fsx, b.fy[q] = dy * ccel + fsy, b.fz[q] = dz * ccel + fsz;
+    // torque on i, and on j (equal radii): -R n x F_t
+    b.tx[q] = -L.R * rinv * (dy * fsz - dz * fsy);
+    b.ty[q] = -L.R * rinv * (dz * fsx - dx * fsz);
+    b.tz[q] = -L.R * rinv * (dx * fsy - dy * fsx);
+    b.ov[q] = 1.0 - b.r[q];
+  }
+}
+
+void contact_law(Batch& b, const Law& L) {
+  sqrt_batch(b.r, b.rsq, b.n);
+  law_part1(b, L);
+  sqrt_batch(b.fsm, b.fs2, b.n);
+  law_part2(b, L);
+}
+
+}  // namespace
+
+
+void System::forces(bool kick) {
+  Law law{d_.kn, d_.kt, d_.mu, d_.gamma_n, d_.gamma_t, d_.dt, kRadius, d_.kt > 0 ? d_.gamma_t / d_.kt : 0.0};
+  const double kn = d_.kn, mu = d_.mu, gn = d_.gamma_n;
+  const double lx = box_.lx, ly = box_.ly, hx = 0.5 * lx, hy = 0.5 * ly;
+  const double m = kMass, mpp = 0.5 * kMass, R = kRadius;
+  const V3 mg = m * grav_;
+  const bool wall = wall_, keep = keep_pair_forces_;
+  const double wz = wall_z_ + R;
+  const V3* X = x_.data();
+  const V3* V = v_.data();
+  const V3* W = w_.data();
+  const std::uint8_t* FR = frozen_.data();
+  const Pair* P = pairs_.data();
+  const std::int32_t* S = start_.data();
+  if (keep) pf_.resize(pairs_.size());
+  V3* SH = shear_.data();
+  std::uint8_t* TO = touch_.data();
+  V3* PF = pf_.data();
+  V3* F = f_.data();
+  V3* T = t_.data();
+  const int nt = threads();
+  if (static_cast<int>(remote_.size()) < nt) remote_.resize(nt);
+  if (split_.size() != static_cast<std::size_t>(nt) + 1) set_split(nt);  // thread count changed
+  const std::size_t* SPL = split_.data();
+  double maxov = 0;
+#pragma omp parallel num_threads(nt) reduction(max : maxov)
+  {
+    const int t = omp_get_thread_num(), tn = omp_get_num_threads();
+    const std::size_t i0 = SPL[t], i1 = SPL[t + 1];
+    std::vector<Remote>& out = remote_[t];
+    out.clear();
+    Batch b;
+    auto flush = [&] {
+      for (int q = 0; q < b.n; ++q) {  // gather what the contact law needs, for contacts only
+        const std::int32_t i = b.i[q], j = b.j[q];
+        const V3 vi = V[i], vj = V[j], wi = W[i], wj = W[j], sh = SH[b.k[q]];
+        b.meff[q] = (FR[i] | FR[j]) ? m : mpp;
+        b.vx[q] = vi.x - vj.x, b.vy[q] = vi.y - vj.y, b.vz[q] = vi.z - vj.z;
+        b.wx[q] = wi.x + wj.x, b.wy[q] = wi.y + wj.y, b.wz[q] = wi.z + wj.z;
+        b.sx[q] = sh.x, b.sy[q] = sh.y, b.sz[q] = sh.z;
+      }
+      contact_law(b, law);
+      for (int q = 0; q < b.n; ++q) {
+        const std::int32_t k = b.k[q], i = b.i[q], j = b.j[q];
+        SH[k] = {b.sx[q], b.sy[q], b.sz[q]};
+        TO[k] = 1;
+        const V3 fp{b.fx[q], b.fy[q], b.fz[q]}, tp{b.tx[q], b.ty[q], b.tz[q]};
+        if (keep) PF[k] = fp;
+        maxov = std::max(maxov, b.ov[q]);
+        F[i].x += fp.x, F[i].y += fp.y, F[i].z += fp.z;
+        T[i].x += tp.x, T[i].y += tp.y, T[i].z += tp.z;
+        if (static_cast<std::size_t>(j) < i1) {  // j > i >= i0: in this thread's range
+          F[j].x -= fp.x, F[j].y -= fp.y, F[j].z -= fp.z;
+          T[j].x += tp.x, T[j].y += tp.y, T[j].z += tp.z;
+        } else {
+          out.push_back({j, fp, tp});
+        }
+      }
+      b.n = 0;
+    };
+    for (std::size_t i = i0; i < i1; ++i) F[i] = FR[i] ? V3{} : mg, T[i] = {};
+    for (std::size_t i = i0; i < i1; ++i) {
+      const V3 xi = X[i];
+      const std::int32_t ii = static_cast<std::int32_t>(i);
+      for (std::int32_t k = S[i]; k < S[i + 1]; ++k) {
+        const std::int32_t j = P[k].j;
+        const V3 xj = X[j];
+        double dx = xi.x - xj.x, dy = xi.y - xj.y;
+        const double dz = xi.z - xj.z;
+        if (dx > hx) dx -= lx;
+        else if (dx < -hx) dx += lx;
+        if (dy > hy) dy -= ly;
+        else if (dy < -hy) dy += ly;
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const int q = b.n;
+        b.k[q] = k, b.i[q] = ii, b.j[q] = j;
+        b.dx[q] = dx, b.dy[q] = dy, b.dz[q] = dz, b.rsq[q] = rsq;
+        const int contact = rsq < 1.0;
+        // the contact has opened (rare): a predictable branch on both conditions at once
+        if ((contact ^ 1) & TO[k]) SH[k] = {}, TO[k] = 0;
+        if (keep) PF[k] = {};
+        b.n += contact;
+        if (b.n == kBatch) flush();
+      }
+    }
+    if (b.n) flush();
+    if (wall)
+      for (std::size_t i = i0; i < i1; ++i) {
+        const V3 xi = X[i], vi = V[i], wi = W[i];
+        if (FR[i] || xi.z >= wz) continue;
+        // flat plane, infinitely massive; viscous friction capped by Coulomb
+        const double del = wz - xi.z;
+        const double fnz = kn * del - m * gn * vi.z;
+        const double vcx = vi.x - R * wi.y, vcy = vi.y + R * wi.x;  // velocity of the contact point
+        double ftx = -m * gn * vcx, fty = -m * gn * vcy;
+        const double ft2 = ftx * ftx + fty * fty, lim = mu * std::fabs(fnz);
+        if (ft2 > lim * lim) {
+          const double a = lim / std::sqrt(ft2);
+          ftx *= a, fty *= a;
+        }
+        F[i].x += ftx, F[i].y += fty, F[i].z += fnz;
+        T[i].x += R * fty, T[i].y -= R * ftx;
+        maxov = std::max(maxov, del);
+      }
+    if (tn > 1) {
+#pragma omp barrier
+      for (int u = 0; u < tn; ++u) {
+        if (u == t) continue;
+        for (const Remote& r : remote_[u])
+          if (static_cast<std::size_t>(r.j) >= i0 && static_cast<std::size_t>(r.j) < i1) {
+            F[r.j].x -= r.f.x, F[r.j].y -= r.f.y, F[r.j].z -= r.f.z;
+            T[r.j].x += r.t.x, T[r.j].y += r.t.y, T[r.j].z += r.t.z;
+          }
+      }
+    }
+    if (kick) {  // the closing half kick of velocity Verlet, for this thread's (now complete) grains
+      const double dtf = 0.5 * d_.dt, im = 1.0 / kMass, ii = 1.0 / kInertia;
+      V3* VV = v_.data();
+      V3* WW = w_.data();
+      for (std::size_t i = i0; i < i1; ++i) {
+        if (FR[i]) continue;
+        VV[i].x += dtf * im * F[i].x, VV[i].y += dtf * im * F[i].y, VV[i].z += dtf * im * F[i].z;
+        WW[i].x += dtf * ii * T[i].x, WW[i].y += dtf * ii * T[i].y, WW[i].z += dtf * ii * T[i].z;
+      }
+    }
+  }
+  max_overlap_ = maxov;
+}
+
+}  // namespace stripes::dem

@@ -1,0 +1,264 @@
+// Neighbour list: a Verlet half list with skin on linked cells of side >= d + skin, rebuilt when a
+// grain has moved skin/2 since the last build.
+//
+// At every build the arrays are sorted by cell (z-major, then y, then x; a stable counting sort).
+// A cell's grains are then contiguous, the three x-adjacent cells of a row are one contiguous
+// range, and a grain's partners lie nearby in memory: the half stencil (the rest of the own cell
+// and the 13 cells ahead) is scanned as at most 5 ranges (a few more across the periodic seam),
+// each with one image shift, and every partner has a higher index (i < j). The springs follow
+// their pair through the re-ordering: the old list is kept under the old indices and looked up
+// through the permutation.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "detail.hpp"
+#include "stripes/dem/system.hpp"
+
+namespace stripes::dem {
+
+using detail::kParallelMin;
+
+namespace {
+
+inline double wrap(double a, double l) {
+  a = std::fmod(a, l);
+  if (a < 0) a += l;
+  if (a >= l) a = 0;
+  return a;
+}
+
+// The same permutation applied to every per-grain array: a[new] = a[old = perm[new]].
+template <class T>
+void permute(std::vector<T>& a, const std::vector<std::int32_t>& perm, std::vector<T>& scratch) {
+  const std::size_t n = a.size();
+  scratch.resize(n);
+  const std::int32_t* P = perm.data();
+  T* S = scratch.data();
+  const T* A = a.data();
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t k = 0; k < n; ++k) S[k] = A[P[k]];
+  a.swap(scratch);
+}
+
+}  // namespace
+
+int System::threads() const { return x_.size() > kParallelMin ? omp_get_max_threads() : 1; }
+
+void System::bin(const std::vector<V3>& pos) {
+  const std::size_t n = pos.size();
+  const double rc = 1.0 + np_.skin;
+  Cells& g = cells_;
+  g.nx = std::max(1, static_cast<int>(box_.lx / rc));
+  g.ny = std::max(1, static_cast<int>(box_.ly / rc));
+  g.cx = box_.lx / g.nx;
+  g.cy = box_.ly / g.ny;
+  double zlo = n ? pos[0].z : 0, zhi = zlo;
+  for (std::size_t i = 0; i < n; ++i) zlo = std::min(zlo, pos[i].z), zhi = std::max(zhi, pos[i].z);
+  g.z0 = zlo;
+  g.cz = rc;
+  g.nz = std::clamp(static_cast<int>((zhi - zlo) / rc) + 1, 1, 4096);
+  const int ncell = g.nx * g.ny * g.nz;
+  cell_.resize(n);
+  std::int32_t* C = cell_.data();
+  const V3* X = pos.data();
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ix = std::clamp(static_cast<int>(X[i].x / g.cx), 0, g.nx - 1);
+    const int iy = std::clamp(static_cast<int>(X[i].y / g.cy), 0, g.ny - 1);
+    const int iz = std::clamp(static_cast<int>((X[i].z - g.z0) / g.cz), 0, g.nz - 1);
+    C[i] = (iz * g.ny + iy) * g.nx + ix;
+  }
+  cstart_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cstart_[C[i] + 1];
+  for (int k = 0; k < ncell; ++k) cstart_[k + 1] += cstart_[k];
+  perm_.resize(n);
+  std::vector<std::int32_t>& fill = ws_fill_;
+  fill.assign(cstart_.begin(), cstart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) perm_[fill[C[i]]++] = static_cast<std::int32_t>(i);
+}
+
+void System::rebuild() {
+  const std::size_t n = x_.size();
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) x_[i].x = wrap(x_[i].x, box_.lx), x_[i].y = wrap(x_[i].y, box_.ly);
+  bin(x_);
+  // the old list stays indexed by the old order until the springs are handed over
+  old_start_.swap(start_);
+  old_pairs_.swap(pairs_);
+  old_shear_.swap(shear_);
+  permute(x_, perm_, ws_v3_);
+  permute(v_, perm_, ws_v3_);
+  permute(w_, perm_, ws_v3_);
+  permute(f_, perm_, ws_v3_);
+  permute(t_, perm_, ws_v3_);
+  permute(tag_, perm_, ws_tag_);
+  permute(frozen_, perm_, ws_fr_);
+  xref_ = x_;
+  build_list();
+  hand_over_springs();
+  ++rebuilds_;
+}
+
+void System::build_list() {
+  const std::size_t n = xref_.size();
+  const double rc = 1.0 + np_.skin, rc2 = rc * rc;
+  const Cells g = cells_;
+  const std::int32_t* CS = cstart_.data();
+  const V3* X = xref_.data();
+  const std::uint8_t* FR = frozen_.data();
+  const double lx = box_.lx, ly = box_.ly;
+  start_.assign(n + 1, 0);
+  work_.resize(n);
+  std::size_t maxcell = 1;
+  for (int k = 0; k < g.nx * g.ny * g.nz; ++k) maxcell = std::max<std::size_t>(maxcell, CS[k + 1] - CS[k]);
+  const std::size_t room = 14 * maxcell;  // candidates of one grain, at most
+  // One pass into per-thread buffers over contiguous ranges of i, concatenated in order: the list is
+  // the same whatever the thread count.
+  const int nt = threads();
+  if (static_cast<int>(ws_buf_.size()) < nt) ws_buf_.resize(nt);
+  std::vector<std::size_t> counts(nt, 0), offset(nt, 0);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num(), tn = omp_get_num_threads();
+    const std::size_t i0 = n * t / tn, i1 = n * (t + 1) / tn;
+    std::vector<Pair>& out = ws_buf_[t];
+    if (out.size() < (i1 - i0) * 8 + room) out.resize((i1 - i0) * 8 + room);
+    std::size_t pos = 0;
+    // the cell of grain i0
+    int c = static_cast<int>(std::upper_bound(CS, CS + g.nx * g.ny * g.nz + 1, static_cast<std::int32_t>(i0)) - CS) - 1;
+    for (std::size_t i = i0; i < i1; ++i) {
+      while (static_cast<std::int32_t>(i) >= CS[c + 1]) ++c;
+      if (out.size() < pos + room) out.resize(2 * out.size() + room);
+      Pair* o = out.data();
+      const V3 xi = X[i];
+      const bool fi = FR[i];
+      const std::int32_t ii = static_cast<std::int32_t>(i);
+      const std::size_t before = pos;
+      std::int32_t touching = 0;
+      // Branch-free append (whether a candidate is kept is unpredictable): every candidate is
+      // written at the end, which only a kept one advances.
+      auto scan = [&](std::int32_t a, std::int32_t b, double sx, double sy) {
+        for (std::int32_t q = a; q < b; ++q) {
+          const double dx = xi.x - (X[q].x + sx), dy = xi.y - (X[q].y + sy), dz = xi.z - X[q].z;
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          const bool keep = (r2 < rc2) & !(fi & (FR[q] != 0));
+          o[pos] = {ii, q};
+          pos += keep;
+          touching += keep & (r2 < 1.0);
+        }
+      };
+      const int ix = c % g.nx, iy = (c / g.nx) % g.ny, iz = c / (g.nx * g.ny);
+      // the three cells ix-1..ix+1 of row (jy, jz): one range, or two across the seam in x
+      auto row = [&](int jy, int jz) {
+        double sy = 0;
+        if (jy < 0) jy += g.ny, sy = -ly;
+        else if (jy >= g.ny) jy -= g.ny, sy = ly;
+        const int r = (jz * g.ny + jy) * g.nx;
+        if (ix == 0) {
+          scan(CS[r], CS[r + 2], 0.0, sy);
+          scan(CS[r + g.nx - 1], CS[r + g.nx], -lx, sy);
+        } else if (ix == g.nx - 1) {
+          scan(CS[r + g.nx - 2], CS[r + g.nx], 0.0, sy);
+          scan(CS[r], CS[r + 1], lx, sy);
+        } else {
+          scan(CS[r + ix - 1], CS[r + ix + 2], 0.0, sy);
+        }
+      };
+      // own row: the rest of the own cell and the next cell in x
+      const int r0 = (iz * g.ny + iy) * g.nx;
+      if (ix + 1 < g.nx) {
+        scan(ii + 1, CS[r0 + ix + 2], 0.0, 0.0);
+      } else {
+        scan(ii + 1, CS[r0 + ix + 1], 0.0, 0.0);
+        scan(CS[r0], CS[r0 + 1], lx, 0.0);
+      }
+      row(iy + 1, iz);
+      if (iz + 1 < g.nz) row(iy - 1, iz + 1), row(iy, iz + 1), row(iy + 1, iz + 1);
+      start_[i + 1] = static_cast<std::int32_t>(pos - before);
+      // work estimate for the force split: a listed pair, plus as much again for one in contact
+      // (measured: the contact law and the scatter cost about what the distance test of a pair does)
+      work_[i] = static_cast<double>(pos - before) + touching;
+    }
+    counts[t] = pos;
+#pragma omp barrier
+#pragma omp single
+    {
+      std::size_t total = 0;
+      for (int u = 0; u < tn; ++u) offset[u] = total, total += counts[u];
+      pairs_.resize(total);
+      shear_.resize(total);
+      touch_.resize(total);
+      if (keep_pair_forces_) pf_.resize(total);
+    }
+    // each thread places its pairs and turns its counts into list offsets
+    std::copy(out.begin(), out.begin() + pos, pairs_.begin() + offset[t]);
+    std::int32_t acc = static_cast<std::int32_t>(offset[t]);
+    for (std::size_t i = i0; i < i1; ++i) acc += start_[i + 1], start_[i + 1] = acc;
+    if (keep_pair_forces_) std::fill(pf_.begin() + offset[t], pf_.begin() + offset[t] + pos, V3{});
+  }
+  start_[0] = 0;
+  set_split(threads());
+}
+
+void System::hand_over_springs() {
+  const std::size_t n = x_.size(), np = pairs_.size();
+  V3* SH = shear_.data();
+  std::uint8_t* TO = touch_.data();
+  if (old_start_.size() != n + 1) {  // first build (or grains added): no history
+    std::fill(shear_.begin(), shear_.end(), V3{});
+    std::fill(touch_.begin(), touch_.end(), 0);
+    return;
+  }
+  // New pair (i, j) is old pair (perm i, perm j): its spring is in the old list of perm i, or, with
+  // the opposite orientation, in that of perm j. Read-only lookups, in parallel.
+  const std::int32_t* OS = old_start_.data();
+  const Pair* OP = old_pairs_.data();
+  const V3* OH = old_shear_.data();
+  const std::int32_t* S = start_.data();
+  const Pair* P = pairs_.data();
+  const std::int32_t* PM = perm_.data();
+#pragma omp parallel for schedule(static) if (np > 4 * kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t oi = PM[i];
+    for (std::int32_t k = S[i]; k < S[i + 1]; ++k) {
+      const std::int32_t oj = PM[P[k].j];
+      V3 sh{};
+      bool found = false;
+      for (std::int32_t q = OS[oi]; q < OS[oi + 1]; ++q)
+        if (OP[q].j == oj) {
+          sh = OH[q], found = true;
+          break;
+        }
+      if (!found)
+        for (std::int32_t q = OS[oj]; q < OS[oj + 1]; ++q)
+          if (OP[q].j == oi) {
+            sh = {-OH[q].x, -OH[q].y, -OH[q].z};
+            break;
+          }
+      SH[k] = sh;
+      TO[k] = (sh.x != 0.0 || sh.y != 0.0 || sh.z != 0.0) ? 1 : 0;
+    }
+  }
+}
+
+// Ranges of grains with equal estimated work (dense bottom, dilute top): a function of the state at
+// the last build only, so the summation order stays reproducible for a given thread count.
+void System::set_split(int nt) {
+  const std::size_t n = x_.size();
+  split_.assign(nt + 1, 0);
+  split_[nt] = n;
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) total += work_[i];
+  double acc = 0;
+  int u = 1;
+  for (std::size_t i = 0; i < n && u < nt; ++i) {
+    while (u < nt && acc >= total * u / nt) split_[u++] = i;
+    acc += work_[i];
+  }
+  while (u < nt) split_[u++] = n;
+}
+
+}  // namespace stripes::dem
