@@ -23,6 +23,9 @@ DemCase read_dem_case(io::Options& o) {
   c.contact.dt_fraction =
       o.real("-dem_dt_fraction", "time step / binary collision time", c.contact.dt_fraction, io::in_closed(1e-6, 0.2));
   c.neighbour.skin = o.real("-dem_skin", "Verlet-list skin [d]", c.neighbour.skin, io::in_open(0, 1));
+  c.neighbour.streaming = o.flag("-dem_list_streaming",
+                                 "keep the list while valid in the mean-flow frame (false: classic skin/2 test only)",
+                                 c.neighbour.streaming);
   c.seed = static_cast<std::uint64_t>(o.integer("-dem_seed", "random seed (base pour, flow placement)", 1,
                                                 io::int_at_least(0)));
   c.base_layer = o.real("-dem_base_layer", "solid height of the layer poured for the base [d]", c.base_layer,

@@ -99,7 +99,45 @@ void System::rebuild() {
   xref_ = x_;
   build_list();
   hand_over_springs();
+  set_stream();
+  build_step_ = step_;
+  stream_bounds();
   ++rebuilds_;
+}
+
+// The mean (x, y) velocity of the flowing grains of each cell layer (the arrays are in cell order:
+// a layer is a contiguous range), summed serially in array order. Layers below the lowest one with
+// flowing grains have 0 (the base does not move), empty layers above it repeat the layer below.
+// Any choice is valid for the rebuild test; a good one (the local mean flow) keeps the list longest.
+void System::set_stream() {
+  const Cells& g = cells_;
+  const std::size_t layer = static_cast<std::size_t>(g.nx) * g.ny;
+  stream_.assign(g.nz, V3{});
+  bool seen = false;
+  for (int b = 0; b < g.nz; ++b) {
+    double sx = 0, sy = 0;
+    long cnt = 0;
+    for (std::int32_t i = cstart_[b * layer]; i < cstart_[(b + 1) * layer]; ++i)
+      if (!frozen_[i]) sx += v_[i].x, sy += v_[i].y, ++cnt;
+    if (cnt > 0) stream_[b] = {sx / cnt, sy / cnt, 0.0}, seen = true;
+    else if (seen) stream_[b] = stream_[b - 1];
+  }
+}
+
+void System::stream_bounds() {
+  const Cells& g = cells_;
+  stream_lip_ = 0;
+  for (int b = 0; b + 1 < g.nz; ++b) {
+    const double ux = stream_[b + 1].x - stream_[b].x, uy = stream_[b + 1].y - stream_[b].y;
+    stream_lip_ = std::max(stream_lip_, std::sqrt(ux * ux + uy * uy) / g.cz);
+  }
+  const detail::Stream u{stream_.data(), g.nz, g.z0, 1.0 / g.cz};
+  stream_base_ = 0;
+  for (std::size_t i = 0; i < xref_.size(); ++i)
+    if (frozen_[i]) {
+      const V3 ub = u.at(xref_[i].z);
+      stream_base_ = std::max(stream_base_, std::sqrt(ub.x * ub.x + ub.y * ub.y));
+    }
 }
 
 void System::build_list() {

@@ -77,6 +77,7 @@ void write_params(io::H5File& f, const System& s) {
   f.attr("/params", "lx", s.box().lx);
   f.attr("/params", "ly", s.box().ly);
   f.attr("/params", "skin", s.neighbour().skin);
+  f.attr("/params", "list_streaming", static_cast<long long>(s.neighbour().streaming));
   f.attr("/params", "gx", s.gravity().x);
   f.attr("/params", "gy", s.gravity().y);
   f.attr("/params", "gz", s.gravity().z);
@@ -135,8 +136,10 @@ void write_checkpoint(const std::string& path, const System& s, const Series& se
   write_params(f, s);
   const System::State st = s.state();
   f.group("/state");
-  f.write("/state/counters", std::vector<long long>{st.step, st.rebuilds, cfg.threads}, "1",
-          "step, neighbour-list rebuilds, OpenMP threads of the run that wrote it");
+  f.write("/state/counters", std::vector<long long>{st.step, st.rebuilds, cfg.threads, st.build_step}, "1",
+          "step, neighbour-list rebuilds, OpenMP threads of the run that wrote it, step of the last build");
+  f.write("/state/stream", flat(st.stream), "sqrt(g d)", "mean flow per cell layer at the last build (rebuild test)",
+          st.stream.size(), 3);
   f.write("/state/x", flat(st.x), "d", "positions (array order)", st.x.size(), 3);
   f.write("/state/v", flat(st.v), "sqrt(g d)", "velocities", st.v.size(), 3);
   f.write("/state/w", flat(st.w), "sqrt(g/d)", "angular velocities", st.w.size(), 3);
@@ -167,6 +170,8 @@ bool read_checkpoint(const std::string& path, System& s, Series& series, const s
   const auto counters = f.read_integers("/state/counters");
   st.step = counters.at(0);
   st.rebuilds = counters.at(1);
+  st.build_step = counters.at(3);
+  st.stream = unflat(f.read_doubles("/state/stream"));
   if (threads_written) *threads_written = static_cast<int>(counters.at(2));
   st.x = unflat(f.read_doubles("/state/x"));
   st.v = unflat(f.read_doubles("/state/v"));

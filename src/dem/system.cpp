@@ -79,10 +79,24 @@ void System::setup() {
 
 // ---------------------------------------------------------------------------------------------
 
+// Is the list built at xref still a superset of the contacts? With Delta_i the displacement since
+// the build, a pair not listed (r_ref >= 1 + skin) cannot touch (r < 1) while
+//   (a) max |Delta_i| <= skin/2  (the classic test), or
+//   (b) 2 D + L (1 + 2 D) <= skin, with delta_i = Delta_i - S(z_ref,i), S(z) = t_since_build U(z)
+//       (x, y only), D = max |delta_i| over all grains (a base grain has delta = -S) and L the
+//       Lipschitz constant of S in z: a pair more than 1 + 2D apart in z cannot close its vertical
+//       gap (S has no z part); a closer one drifts apart by at most |S_i - S_j| <= L (1 + 2D).
+bool System::list_valid(double max_d2, double max_s2, double t_since_build) const {
+  const double skin = np_.skin;
+  if (max_d2 <= 0.25 * skin * skin) return true;
+  if (!np_.streaming) return false;
+  const double D = std::max(std::sqrt(max_s2), t_since_build * stream_base_), L = t_since_build * stream_lip_;
+  return 2 * D + L * (1 + 2 * D) <= skin;
+}
+
 void System::step() {
   if (!ready_) setup();
   const double dt = d_.dt, dtf = 0.5 * dt, im = 1.0 / kMass, ii = 1.0 / kInertia;
-  const double lim = 0.25 * np_.skin * np_.skin;
   V3* X = x_.data();
   V3* V = v_.data();
   V3* W = w_.data();
@@ -93,9 +107,14 @@ void System::step() {
   const int nt = threads();
   if (split_.size() != static_cast<std::size_t>(nt) + 1) set_split(nt);  // thread count changed
   const std::size_t* SPL = split_.data();
-  double maxd = 0;
+  // Displacements since the build: plain, and in the mean-flow frame (x, y of the stream at the
+  // grain's build height times the time since the build).
+  const bool stream = np_.streaming;
+  const double ts = static_cast<double>(step_ + 1 - build_step_) * dt;
+  const detail::Stream us{stream_.data(), cells_.nz, cells_.z0, 1.0 / cells_.cz};
+  double maxd = 0, maxs = 0;
   // the opening half kick and the drift, each thread on the grains whose forces it computes
-#pragma omp parallel num_threads(nt) reduction(max : maxd)
+#pragma omp parallel num_threads(nt) reduction(max : maxd, maxs)
   {
     const int t = omp_get_thread_num();
     for (std::size_t i = SPL[t]; i < SPL[t + 1]; ++i) {
@@ -105,12 +124,18 @@ void System::step() {
       w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
       x.x += dt * v.x, x.y += dt * v.y, x.z += dt * v.z;
       V[i] = v, W[i] = w, X[i] = x;
-      const double ddx = x.x - XR[i].x, ddy = x.y - XR[i].y, ddz = x.z - XR[i].z;
+      const V3 xr = XR[i];
+      const double ddx = x.x - xr.x, ddy = x.y - xr.y, ddz = x.z - xr.z;
       maxd = std::max(maxd, ddx * ddx + ddy * ddy + ddz * ddz);
+      if (stream) {
+        const V3 u = us.at(xr.z);
+        const double sx = ddx - ts * u.x, sy = ddy - ts * u.y;
+        maxs = std::max(maxs, sx * sx + sy * sy + ddz * ddz);
+      }
     }
   }
   ++step_;
-  if (maxd > lim) rebuild();  // wraps and re-orders the arrays
+  if (!list_valid(maxd, maxs, ts)) rebuild();  // wraps and re-orders the arrays
   forces(true);               // with the closing half kick of each thread's grains
 }
 
@@ -198,6 +223,8 @@ System::State System::state() const {
   State s;
   s.step = step_;
   s.rebuilds = rebuilds_;
+  s.build_step = build_step_;
+  s.stream = stream_;
   s.x = x_, s.v = v_, s.w = w_, s.f = f_, s.t = t_, s.xref = xref_;
   s.tag = tag_;
   s.frozen = frozen_;
@@ -228,6 +255,11 @@ void System::restore(const State& s) {
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pairs_[k].i != s.pairs[k].i || pairs_[k].j != s.pairs[k].j)
       throw std::runtime_error("dem: checkpoint neighbour list does not rebuild identically");
+  if (s.stream.size() != static_cast<std::size_t>(cells_.nz))
+    throw std::runtime_error("dem: checkpoint mean-flow table does not match its cell layers");
+  stream_ = s.stream;
+  build_step_ = s.build_step;
+  stream_bounds();
   shear_ = s.shear;
   for (std::size_t k = 0; k < shear_.size(); ++k)
     touch_[k] = (shear_[k].x != 0.0 || shear_[k].y != 0.0 || shear_[k].z != 0.0) ? 1 : 0;

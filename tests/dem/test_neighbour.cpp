@@ -19,10 +19,11 @@ using namespace stripes::dem;
 namespace {
 
 // A fast, dense chute (grains move many skins) on a small periodic box with wrapped neighbours.
-System chute(double skin, std::uint64_t seed = 3) {
+System chute(double skin, std::uint64_t seed = 3, bool streaming = true) {
   ContactParams cp;
   NeighbourParams np;
   np.skin = skin;
+  np.streaming = streaming;
   System s(cp, Box{7.5, 6.2}, np);
   s.set_theta(32.0);
   add_flat_frozen_layer(s, 0.0);
@@ -102,4 +103,67 @@ TEST(DemNeighbour, TrajectoryDoesNotDependOnTheSkin) {
   std::printf("max |x_a - x_b| = %.3e d, max |v_a - v_b| = %.3e (max |v| = %.3g)\n", dx, dv, vmax);
   EXPECT_LT(dx, 1e-9);
   EXPECT_LT(dv, 1e-7 * vmax);
+}
+
+namespace {
+
+// The chute with a strong mean shear added, u_x = 2 (z - 0.5) downslope on top of the random
+// velocities: the mean flow moves grains by many skins between classic rebuilds.
+System sheared(bool streaming) {
+  System s = chute(0.15, 11, streaming);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (!s.frozen()[i]) s.v_mut()[i].x += 2.0 * (s.x()[i].z - 0.5);
+  return s;
+}
+
+// Pairs in contact (r < d) that the list does not hold.
+std::size_t unlisted_contacts(const System& s) {
+  std::set<TagPair> listed;
+  for (const Pair& p : s.pairs()) listed.insert(key(s, p.i, p.j));
+  std::size_t missing = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      if (s.frozen()[i] && s.frozen()[j]) continue;
+      const V3 d = s.separation(i, j);
+      if (d.x * d.x + d.y * d.y + d.z * d.z < 1.0 && !listed.count(key(s, i, j))) ++missing;
+    }
+  return missing;
+}
+
+}  // namespace
+
+// The rebuild test in the mean-flow frame keeps the list about 3x longer in a sheared flow, and at
+// every step every contact is still listed (both tests checked against all N^2 pairs).
+TEST(DemNeighbour, EveryContactListedAtEveryStepInAShearedFlow) {
+  System a = sheared(true), b = sheared(false);
+  std::size_t missing_a = 0, missing_b = 0;
+  for (int step = 0; step < 1200; ++step) {
+    a.step(), b.step();
+    missing_a += unlisted_contacts(a);
+    missing_b += unlisted_contacts(b);
+  }
+  std::printf("rebuilds in 1200 steps: mean-flow frame %ld, classic %ld\n", a.rebuilds(), b.rebuilds());
+  EXPECT_EQ(missing_a, 0u);
+  EXPECT_EQ(missing_b, 0u);
+  EXPECT_GE(b.rebuilds(), 20);
+  EXPECT_LT(a.rebuilds(), b.rebuilds() / 2) << "the mean-flow frame is not exercised";
+}
+
+// Streaming on or off: other rebuild steps and orders, same trajectory to round-off.
+TEST(DemNeighbour, TrajectoryDoesNotDependOnTheRebuildTest) {
+  System a = sheared(true), b = sheared(false);
+  a.run(800);
+  b.run(800);
+  std::map<std::int64_t, std::size_t> where;
+  for (std::size_t i = 0; i < b.size(); ++i) where[b.tag()[i]] = i;
+  double dv = 0, vmax = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::size_t k = where.at(a.tag()[i]);
+    const V3 u{a.v()[i].x - b.v()[k].x, a.v()[i].y - b.v()[k].y, a.v()[i].z - b.v()[k].z};
+    dv = std::max(dv, std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z));
+    vmax = std::max(vmax, std::sqrt(a.v()[i].x * a.v()[i].x + a.v()[i].y * a.v()[i].y + a.v()[i].z * a.v()[i].z));
+  }
+  std::printf("rebuilds %ld vs %ld, max |v_a - v_b| = %.3e (max |v| = %.3g)\n", a.rebuilds(), b.rebuilds(), dv, vmax);
+  EXPECT_NE(a.rebuilds(), b.rebuilds());
+  EXPECT_LT(dv, 1e-7 * vmax);  // the bound of the skin test above: round-off grown by the chaos
 }

@@ -49,7 +49,12 @@ struct Box {
 };
 
 struct NeighbourParams {
-  double skin = 0.15;  // Verlet skin [d]; rebuild when a grain has moved skin/2
+  double skin = 0.15;  // Verlet skin [d]
+  // Rebuild test. Always valid: no grain has moved skin/2 since the build (the classic test, as
+  // LAMMPS's `neigh_modify check yes`). With `streaming`, the list is also kept while a second
+  // sufficient condition holds, measured in the frame of the mean flow at each height (derived in
+  // docs/dem.md): in a sheared chute the mean downslope motion does not bring grains together.
+  bool streaming = true;
 };
 
 // A pair of the neighbour list (array indices, i < j; the spring is in System::shear()).
@@ -125,7 +130,8 @@ class System {
 
   // Checkpoint support: the complete dynamic state, bit for bit.
   struct State {
-    long step = 0, rebuilds = 0;
+    long step = 0, rebuilds = 0, build_step = 0;
+    std::vector<V3> stream;  // mean-flow velocity per cell layer at the last build
     std::vector<V3> x, v, w, f, t, xref;
     std::vector<std::int64_t> tag;
     std::vector<std::uint8_t> frozen;
@@ -142,10 +148,13 @@ class System {
     double cx = 0, cy = 0, cz = 0, z0 = 0;
   };
   void rebuild();
+  bool list_valid(double max_d2, double max_s2, double t_since_build) const;
   void bin(const std::vector<V3>& pos);  // cells_, cstart_ and perm_ (new -> old) for `pos`
   void build_list();                     // from xref_, which must be in cell order
   void hand_over_springs();              // old list (old indices) -> new list, through perm_
   void set_split(int threads);           // split_: equal estimated work per thread
+  void set_stream();                     // stream_ from the velocities at a build
+  void stream_bounds();                  // stream_lip_, stream_base_ from stream_ and xref_
   int threads() const;
   void forces(bool kick);  // kick: also the closing half kick (fused, one parallel region)
 
@@ -175,6 +184,12 @@ class System {
   std::vector<double> work_;         // per grain: estimated force work, from the last build
   std::vector<std::size_t> split_;   // per thread: first grain of its range (drift and forces)
   Cells cells_;
+  // The mean-flow frame of the rebuild test: velocity (x, y) per cell layer at the last build,
+  // piecewise linear between layer centres; its Lipschitz constant in z; its largest magnitude at a
+  // base grain; the step of the last build.
+  std::vector<V3> stream_;
+  double stream_lip_ = 0, stream_base_ = 0;
+  long build_step_ = 0;
   std::vector<std::int32_t> cstart_, cell_, perm_;  // cell ranges, cell of each grain, sort order
   // work arrays kept between builds (no allocation and page faults on the way)
   std::vector<std::vector<Pair>> ws_buf_;  // per thread: the pairs of its grains
