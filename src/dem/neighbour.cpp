@@ -101,14 +101,15 @@ void System::rebuild() {
   hand_over_springs();
   set_stream();
   build_step_ = step_;
-  stream_bounds();
+  stream_jump_ = detail::max_jump(stream_);
   ++rebuilds_;
 }
 
 // The mean (x, y) velocity of the flowing grains of each cell layer (the arrays are in cell order:
 // a layer is a contiguous range), summed serially in array order. Layers below the lowest one with
 // flowing grains have 0 (the base does not move), empty layers above it repeat the layer below.
-// Any choice is valid for the rebuild test; a good one (the local mean flow) keeps the list longest.
+// Any choice is valid for the rebuild test; a good one (the local mean flow) keeps the list longest,
+// and small jumps between layers matter as much as the fit within a layer.
 void System::set_stream() {
   const Cells& g = cells_;
   const std::size_t layer = static_cast<std::size_t>(g.nx) * g.ny;
@@ -124,20 +125,10 @@ void System::set_stream() {
   }
 }
 
-void System::stream_bounds() {
-  const Cells& g = cells_;
-  stream_lip_ = 0;
-  for (int b = 0; b + 1 < g.nz; ++b) {
-    const double ux = stream_[b + 1].x - stream_[b].x, uy = stream_[b + 1].y - stream_[b].y;
-    stream_lip_ = std::max(stream_lip_, std::sqrt(ux * ux + uy * uy) / g.cz);
-  }
-  const detail::Stream u{stream_.data(), g.nz, g.z0, 1.0 / g.cz};
-  stream_base_ = 0;
-  for (std::size_t i = 0; i < xref_.size(); ++i)
-    if (frozen_[i]) {
-      const V3 ub = u.at(xref_[i].z);
-      stream_base_ = std::max(stream_base_, std::sqrt(ub.x * ub.x + ub.y * ub.y));
-    }
+double detail::max_jump(const std::vector<V3>& u) {
+  double j = 0;
+  for (std::size_t b = 0; b + 1 < u.size(); ++b) j = std::max(j, std::hypot(u[b + 1].x - u[b].x, u[b + 1].y - u[b].y));
+  return j;
 }
 
 void System::build_list() {

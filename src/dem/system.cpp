@@ -82,16 +82,17 @@ void System::setup() {
 // Is the list built at xref still a superset of the contacts? With Delta_i the displacement since
 // the build, a pair not listed (r_ref >= 1 + skin) cannot touch (r < 1) while
 //   (a) max |Delta_i| <= skin/2  (the classic test), or
-//   (b) 2 D + L (1 + 2 D) <= skin, with delta_i = Delta_i - S(z_ref,i), S(z) = t_since_build U(z)
-//       (x, y only), D = max |delta_i| over all grains (a base grain has delta = -S) and L the
-//       Lipschitz constant of S in z: a pair more than 1 + 2D apart in z cannot close its vertical
-//       gap (S has no z part); a closer one drifts apart by at most |S_i - S_j| <= L (1 + 2D).
+//   (b) 2 D + t J <= skin, with delta_i = Delta_i - t U_b(i) (t: time since the build, U_b: the
+//       stream of grain i's cell layer at the build, x and y only), D = max |delta_i| over all
+//       grains (a base grain has delta = -t U_b) and J = max |U_b+1 - U_b|. A pair more than
+//       1 + 2D apart in z cannot close its vertical gap below 1 (the stream has no z part); a
+//       closer one is in the same or adjacent layers (1 + 2D <= 1 + skin = layer height), so it
+//       drifts apart by at most 2D + t J.
 bool System::list_valid(double max_d2, double max_s2, double t_since_build) const {
   const double skin = np_.skin;
   if (max_d2 <= 0.25 * skin * skin) return true;
   if (!np_.streaming) return false;
-  const double D = std::max(std::sqrt(max_s2), t_since_build * stream_base_), L = t_since_build * stream_lip_;
-  return 2 * D + L * (1 + 2 * D) <= skin;
+  return 2 * std::sqrt(max_s2) + t_since_build * stream_jump_ <= skin;
 }
 
 void System::step() {
@@ -107,30 +108,37 @@ void System::step() {
   const int nt = threads();
   if (split_.size() != static_cast<std::size_t>(nt) + 1) set_split(nt);  // thread count changed
   const std::size_t* SPL = split_.data();
-  // Displacements since the build: plain, and in the mean-flow frame (x, y of the stream at the
-  // grain's build height times the time since the build).
-  const bool stream = np_.streaming;
+  // Displacements since the build: plain, and in the mean-flow frame (the stream of the grain's
+  // cell layer at the build, times the time since the build). The arrays are in cell order since
+  // the build, so a layer is a contiguous range of grains.
   const double ts = static_cast<double>(step_ + 1 - build_step_) * dt;
-  const detail::Stream us{stream_.data(), cells_.nz, cells_.z0, 1.0 / cells_.cz};
+  const V3* U = stream_.data();
+  const std::int32_t* CS = cstart_.data();
+  const std::size_t layer = static_cast<std::size_t>(cells_.nx) * cells_.ny;
+  const int nz = cells_.nz;
   double maxd = 0, maxs = 0;
   // the opening half kick and the drift, each thread on the grains whose forces it computes
 #pragma omp parallel num_threads(nt) reduction(max : maxd, maxs)
   {
     const int t = omp_get_thread_num();
-    for (std::size_t i = SPL[t]; i < SPL[t + 1]; ++i) {
-      if (FR[i]) continue;
-      V3 v = V[i], w = W[i], x = X[i];
-      v.x += dtf * im * F[i].x, v.y += dtf * im * F[i].y, v.z += dtf * im * F[i].z;
-      w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
-      x.x += dt * v.x, x.y += dt * v.y, x.z += dt * v.z;
-      V[i] = v, W[i] = w, X[i] = x;
-      const V3 xr = XR[i];
-      const double ddx = x.x - xr.x, ddy = x.y - xr.y, ddz = x.z - xr.z;
-      maxd = std::max(maxd, ddx * ddx + ddy * ddy + ddz * ddz);
-      if (stream) {
-        const V3 u = us.at(xr.z);
-        const double sx = ddx - ts * u.x, sy = ddy - ts * u.y;
-        maxs = std::max(maxs, sx * sx + sy * sy + ddz * ddz);
+    const std::size_t i0 = SPL[t], i1 = SPL[t + 1];
+    for (int b = 0; b < nz; ++b) {
+      const std::size_t lo = std::max<std::size_t>(i0, CS[b * layer]), hi = std::min<std::size_t>(i1, CS[(b + 1) * layer]);
+      const double sx = ts * U[b].x, sy = ts * U[b].y;
+      for (std::size_t i = lo; i < hi; ++i) {
+        V3 x = X[i];
+        if (!FR[i]) {
+          V3 v = V[i], w = W[i];
+          v.x += dtf * im * F[i].x, v.y += dtf * im * F[i].y, v.z += dtf * im * F[i].z;
+          w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
+          x.x += dt * v.x, x.y += dt * v.y, x.z += dt * v.z;
+          V[i] = v, W[i] = w, X[i] = x;
+        }
+        const V3 xr = XR[i];
+        const double ddx = x.x - xr.x, ddy = x.y - xr.y, ddz = x.z - xr.z;
+        const double ex = ddx - sx, ey = ddy - sy;
+        maxd = std::max(maxd, ddx * ddx + ddy * ddy + ddz * ddz);
+        maxs = std::max(maxs, ex * ex + ey * ey + ddz * ddz);  // base grains too: delta = -S
       }
     }
   }
@@ -259,7 +267,7 @@ void System::restore(const State& s) {
     throw std::runtime_error("dem: checkpoint mean-flow table does not match its cell layers");
   stream_ = s.stream;
   build_step_ = s.build_step;
-  stream_bounds();
+  stream_jump_ = max_jump(stream_);
   shear_ = s.shear;
   for (std::size_t k = 0; k < shear_.size(); ++k)
     touch_[k] = (shear_[k].x != 0.0 || shear_[k].y != 0.0 || shear_[k].z != 0.0) ? 1 : 0;

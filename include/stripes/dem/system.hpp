@@ -154,7 +154,6 @@ class System {
   void hand_over_springs();              // old list (old indices) -> new list, through perm_
   void set_split(int threads);           // split_: equal estimated work per thread
   void set_stream();                     // stream_ from the velocities at a build
-  void stream_bounds();                  // stream_lip_, stream_base_ from stream_ and xref_
   int threads() const;
   void forces(bool kick);  // kick: also the closing half kick (fused, one parallel region)
 
@@ -184,11 +183,10 @@ class System {
   std::vector<double> work_;         // per grain: estimated force work, from the last build
   std::vector<std::size_t> split_;   // per thread: first grain of its range (drift and forces)
   Cells cells_;
-  // The mean-flow frame of the rebuild test: velocity (x, y) per cell layer at the last build,
-  // piecewise linear between layer centres; its Lipschitz constant in z; its largest magnitude at a
-  // base grain; the step of the last build.
+  // The mean-flow frame of the rebuild test: velocity (x, y) per cell layer at the last build, its
+  // largest jump between adjacent layers, the step of the last build.
   std::vector<V3> stream_;
-  double stream_lip_ = 0, stream_base_ = 0;
+  double stream_jump_ = 0;
   long build_step_ = 0;
   std::vector<std::int32_t> cstart_, cell_, perm_;  // cell ranges, cell of each grain, sort order
   // work arrays kept between builds (no allocation and page faults on the way)
