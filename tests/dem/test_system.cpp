@@ -96,7 +96,17 @@ TEST(DemSystem, SettledPileBasalForceEqualsWeight) {
   s.run(static_cast<long>(30.0 / dt));
   const double weight = n * kMass;
   EXPECT_LT(s.kinetic_energy(), 1e-8 * weight);
-  const V3 fb = s.base_force();
+  // The settled pile still rings faintly (contact frequency ~ sqrt(k_n/m) ~ 300): the base force of
+  // one step differs from the weight by M a, a few 1e-5 of it; its mean over many periods does not.
+  const V3 f_now = s.base_force();
+  V3 fb{};
+  const int avg = 2000;
+  for (int k = 0; k < avg; ++k) {
+    s.step();
+    fb.x += s.base_force().x / avg, fb.y += s.base_force().y / avg, fb.z += s.base_force().z / avg;
+  }
+  std::printf("base force / weight: %.8f at one step, %.8f averaged over %d steps\n", -f_now.z / weight,
+              -fb.z / weight, avg);
   EXPECT_NEAR(fb.z, -weight, 1e-5 * weight);
   EXPECT_NEAR(fb.x, 0.0, 1e-4 * weight);  // the residual ringing of the tangential springs
   EXPECT_NEAR(fb.y, 0.0, 1e-4 * weight);
