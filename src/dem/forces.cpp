@@ -147,7 +147,7 @@ void contact_law(Batch& b, const Law& L) {
 }  // namespace
 
 
-void System::forces(bool kick) {
+void System::forces(bool kick, bool drift_after) {
   Law law{d_.kn, d_.kt, d_.mu, d_.gamma_n, d_.gamma_t, d_.dt, kRadius, d_.kt > 0 ? d_.gamma_t / d_.kt : 0.0};
   const double kn = d_.kn, mu = d_.mu, gn = d_.gamma_n;
   const double lx = box_.lx, ly = box_.ly, hx = 0.5 * lx, hy = 0.5 * ly;
@@ -172,7 +172,9 @@ void System::forces(bool kick) {
   if (split_.size() != static_cast<std::size_t>(nt) + 1) set_split(nt);  // thread count changed
   const std::size_t* SPL = split_.data();
   double maxov = 0;
-#pragma omp parallel num_threads(nt) reduction(max : maxov)
+  const double ts = static_cast<double>(step_ + 1 - build_step_) * d_.dt;  // for the next drift
+  double maxd = 0, maxs = 0;
+#pragma omp parallel num_threads(nt) reduction(max : maxov, maxd, maxs)
   {
     const int t = omp_get_thread_num(), tn = omp_get_num_threads();
     const std::size_t i0 = SPL[t], i1 = SPL[t + 1];
@@ -271,9 +273,14 @@ void System::forces(bool kick) {
         VV[i].x += dtf * im * F[i].x, VV[i].y += dtf * im * F[i].y, VV[i].z += dtf * im * F[i].z;
         WW[i].x += dtf * ii * T[i].x, WW[i].y += dtf * ii * T[i].y, WW[i].z += dtf * ii * T[i].z;
       }
+      if (drift_after) {
+        const Displacement d = drift_range(i0, i1, ts);
+        maxd = d.d2, maxs = d.s2;
+      }
     }
   }
   max_overlap_ = maxov;
+  if (drift_after) disp_ = {maxd, maxs};
 }
 
 }  // namespace stripes::dem

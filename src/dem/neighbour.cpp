@@ -30,22 +30,19 @@ inline double wrap(double a, double l) {
   return a;
 }
 
-// The same permutation applied to every per-grain array: a[new] = a[old = perm[new]].
-template <class T>
-void permute(std::vector<T>& a, const std::vector<std::int32_t>& perm, std::vector<T>& scratch) {
-  const std::size_t n = a.size();
-  scratch.resize(n);
-  const std::int32_t* P = perm.data();
-  T* S = scratch.data();
-  const T* A = a.data();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t k = 0; k < n; ++k) S[k] = A[P[k]];
-  a.swap(scratch);
-}
 
 }  // namespace
 
 int System::threads() const { return x_.size() > kParallelMin ? omp_get_max_threads() : 1; }
+
+// Thread t's grains: its range of the force split when that is current (so a grain's data are
+// written by the core that uses them: on this machine a cache line fetched from the other core
+// costs more than the arithmetic on it), an even split otherwise.
+std::pair<std::size_t, std::size_t> System::own_range(int t, int nt) const {
+  const std::size_t n = x_.size();
+  if (split_.size() == static_cast<std::size_t>(nt) + 1 && split_[nt] == n) return {split_[t], split_[t + 1]};
+  return {n * t / nt, n * (t + 1) / nt};
+}
 
 void System::bin(const std::vector<V3>& pos) {
   const std::size_t n = pos.size();
@@ -64,12 +61,16 @@ void System::bin(const std::vector<V3>& pos) {
   cell_.resize(n);
   std::int32_t* C = cell_.data();
   const V3* X = pos.data();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    const int ix = std::clamp(static_cast<int>(X[i].x / g.cx), 0, g.nx - 1);
-    const int iy = std::clamp(static_cast<int>(X[i].y / g.cy), 0, g.ny - 1);
-    const int iz = std::clamp(static_cast<int>((X[i].z - g.z0) / g.cz), 0, g.nz - 1);
-    C[i] = (iz * g.ny + iy) * g.nx + ix;
+  const int nt = threads();
+#pragma omp parallel num_threads(nt)
+  {
+    const auto [i0, i1] = own_range(omp_get_thread_num(), nt);
+    for (std::size_t i = i0; i < i1; ++i) {
+      const int ix = std::clamp(static_cast<int>(X[i].x / g.cx), 0, g.nx - 1);
+      const int iy = std::clamp(static_cast<int>(X[i].y / g.cy), 0, g.ny - 1);
+      const int iz = std::clamp(static_cast<int>((X[i].z - g.z0) / g.cz), 0, g.nz - 1);
+      C[i] = (iz * g.ny + iy) * g.nx + ix;
+    }
   }
   cstart_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) ++cstart_[C[i] + 1];
@@ -82,21 +83,33 @@ void System::bin(const std::vector<V3>& pos) {
 
 void System::rebuild() {
   const std::size_t n = x_.size();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) x_[i].x = wrap(x_[i].x, box_.lx), x_[i].y = wrap(x_[i].y, box_.ly);
+  const int nt = threads();
+#pragma omp parallel num_threads(nt)
+  {
+    const auto [i0, i1] = own_range(omp_get_thread_num(), nt);
+    for (std::size_t i = i0; i < i1; ++i) x_[i].x = wrap(x_[i].x, box_.lx), x_[i].y = wrap(x_[i].y, box_.ly);
+  }
   bin(x_);
   // the old list stays indexed by the old order until the springs are handed over
   old_start_.swap(start_);
   old_pairs_.swap(pairs_);
   old_shear_.swap(shear_);
-  permute(x_, perm_, ws_v3_);
-  permute(v_, perm_, ws_v3_);
-  permute(w_, perm_, ws_v3_);
-  permute(f_, perm_, ws_v3_);
-  permute(t_, perm_, ws_v3_);
-  permute(tag_, perm_, ws_tag_);
-  permute(frozen_, perm_, ws_fr_);
-  xref_ = x_;
+  // a[new] = a[old = perm[new]] for every per-grain array, each thread writing the range it will
+  // own (that of the last split: the new one differs by a few grains)
+  Scratch& sc = ws_;
+  sc.x.resize(n), sc.v.resize(n), sc.w.resize(n), sc.f.resize(n), sc.t.resize(n), sc.tag.resize(n), sc.fr.resize(n);
+  xref_.resize(n);
+  const std::int32_t* P = perm_.data();
+#pragma omp parallel num_threads(nt)
+  {
+    const auto [i0, i1] = own_range(omp_get_thread_num(), nt);
+    for (std::size_t k = i0; k < i1; ++k) {
+      const std::int32_t o = P[k];
+      sc.x[k] = x_[o], xref_[k] = x_[o], sc.v[k] = v_[o], sc.w[k] = w_[o], sc.f[k] = f_[o], sc.t[k] = t_[o];
+      sc.tag[k] = tag_[o], sc.fr[k] = frozen_[o];
+    }
+  }
+  x_.swap(sc.x), v_.swap(sc.v), w_.swap(sc.w), f_.swap(sc.f), t_.swap(sc.t), tag_.swap(sc.tag), frozen_.swap(sc.fr);
   build_list();
   hand_over_springs();
   set_stream();
@@ -139,7 +152,7 @@ void System::build_list() {
   const V3* X = xref_.data();
   const std::uint8_t* FR = frozen_.data();
   const double lx = box_.lx, ly = box_.ly;
-  start_.assign(n + 1, 0);
+  start_.resize(n + 1);  // each thread writes its own range
   work_.resize(n);
   std::size_t maxcell = 1;
   for (int k = 0; k < g.nx * g.ny * g.nz; ++k) maxcell = std::max<std::size_t>(maxcell, CS[k + 1] - CS[k]);
@@ -152,7 +165,7 @@ void System::build_list() {
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num(), tn = omp_get_num_threads();
-    const std::size_t i0 = n * t / tn, i1 = n * (t + 1) / tn;
+    const auto [i0, i1] = own_range(t, tn);
     std::vector<Pair>& out = ws_buf_[t];
     if (out.size() < (i1 - i0) * 8 + room) out.resize((i1 - i0) * 8 + room);
     std::size_t pos = 0;
@@ -233,7 +246,7 @@ void System::build_list() {
 }
 
 void System::hand_over_springs() {
-  const std::size_t n = x_.size(), np = pairs_.size();
+  const std::size_t n = x_.size();
   V3* SH = shear_.data();
   std::uint8_t* TO = touch_.data();
   if (old_start_.size() != n + 1) {  // first build (or grains added): no history
@@ -249,26 +262,30 @@ void System::hand_over_springs() {
   const std::int32_t* S = start_.data();
   const Pair* P = pairs_.data();
   const std::int32_t* PM = perm_.data();
-#pragma omp parallel for schedule(static) if (np > 4 * kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t oi = PM[i];
-    for (std::int32_t k = S[i]; k < S[i + 1]; ++k) {
-      const std::int32_t oj = PM[P[k].j];
-      V3 sh{};
-      bool found = false;
-      for (std::int32_t q = OS[oi]; q < OS[oi + 1]; ++q)
-        if (OP[q].j == oj) {
-          sh = OH[q], found = true;
-          break;
-        }
-      if (!found)
-        for (std::int32_t q = OS[oj]; q < OS[oj + 1]; ++q)
-          if (OP[q].j == oi) {
-            sh = {-OH[q].x, -OH[q].y, -OH[q].z};
+  const int nt = threads();
+#pragma omp parallel num_threads(nt)
+  {
+    const auto [i0, i1] = own_range(omp_get_thread_num(), nt);
+    for (std::size_t i = i0; i < i1; ++i) {
+      const std::int32_t oi = PM[i];
+      for (std::int32_t k = S[i]; k < S[i + 1]; ++k) {
+        const std::int32_t oj = PM[P[k].j];
+        V3 sh{};
+        bool found = false;
+        for (std::int32_t q = OS[oi]; q < OS[oi + 1]; ++q)
+          if (OP[q].j == oj) {
+            sh = OH[q], found = true;
             break;
           }
-      SH[k] = sh;
-      TO[k] = (sh.x != 0.0 || sh.y != 0.0 || sh.z != 0.0) ? 1 : 0;
+        if (!found)
+          for (std::int32_t q = OS[oj]; q < OS[oj + 1]; ++q)
+            if (OP[q].j == oi) {
+              sh = {-OH[q].x, -OH[q].y, -OH[q].z};
+              break;
+            }
+        SH[k] = sh;
+        TO[k] = (sh.x != 0.0 || sh.y != 0.0 || sh.z != 0.0) ? 1 : 0;
+      }
     }
   }
 }

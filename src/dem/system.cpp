@@ -95,8 +95,11 @@ bool System::list_valid(double max_d2, double max_s2, double t_since_build) cons
   return 2 * std::sqrt(max_s2) + t_since_build * stream_jump_ <= skin;
 }
 
-void System::step() {
-  if (!ready_) setup();
+// The opening half kick and the drift of grains [i0, i1), and their displacements since the build:
+// plain, and in the mean-flow frame (the stream of the grain's cell layer at the build, times the
+// time since the build, ts). The arrays are in cell order since the build, so a layer is a
+// contiguous range of grains.
+System::Displacement System::drift_range(std::size_t i0, std::size_t i1, double ts) {
   const double dt = d_.dt, dtf = 0.5 * dt, im = 1.0 / kMass, ii = 1.0 / kInertia;
   V3* X = x_.data();
   V3* V = v_.data();
@@ -105,46 +108,61 @@ void System::step() {
   const V3* T = t_.data();
   const V3* XR = xref_.data();
   const std::uint8_t* FR = frozen_.data();
-  const int nt = threads();
-  if (split_.size() != static_cast<std::size_t>(nt) + 1) set_split(nt);  // thread count changed
-  const std::size_t* SPL = split_.data();
-  // Displacements since the build: plain, and in the mean-flow frame (the stream of the grain's
-  // cell layer at the build, times the time since the build). The arrays are in cell order since
-  // the build, so a layer is a contiguous range of grains.
-  const double ts = static_cast<double>(step_ + 1 - build_step_) * dt;
   const V3* U = stream_.data();
   const std::int32_t* CS = cstart_.data();
   const std::size_t layer = static_cast<std::size_t>(cells_.nx) * cells_.ny;
-  const int nz = cells_.nz;
   double maxd = 0, maxs = 0;
-  // the opening half kick and the drift, each thread on the grains whose forces it computes
+  for (int b = 0; b < cells_.nz; ++b) {
+    const std::size_t lo = std::max<std::size_t>(i0, CS[b * layer]), hi = std::min<std::size_t>(i1, CS[(b + 1) * layer]);
+    const double sx = ts * U[b].x, sy = ts * U[b].y;
+    for (std::size_t i = lo; i < hi; ++i) {
+      V3 x = X[i];
+      if (!FR[i]) {
+        V3 v = V[i], w = W[i];
+        v.x += dtf * im * F[i].x, v.y += dtf * im * F[i].y, v.z += dtf * im * F[i].z;
+        w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
+        x.x += dt * v.x, x.y += dt * v.y, x.z += dt * v.z;
+        V[i] = v, W[i] = w, X[i] = x;
+      }
+      const V3 xr = XR[i];
+      const double ddx = x.x - xr.x, ddy = x.y - xr.y, ddz = x.z - xr.z;
+      const double ex = ddx - sx, ey = ddy - sy;
+      maxd = std::max(maxd, ddx * ddx + ddy * ddy + ddz * ddz);
+      maxs = std::max(maxs, ex * ex + ey * ey + ddz * ddz);  // base grains too: delta = -S
+    }
+  }
+  return {maxd, maxs};
+}
+
+void System::drift() {
+  const int nt = threads();
+  if (split_.size() != static_cast<std::size_t>(nt) + 1) set_split(nt);  // thread count changed
+  const double ts = static_cast<double>(step_ + 1 - build_step_) * d_.dt;
+  double maxd = 0, maxs = 0;
 #pragma omp parallel num_threads(nt) reduction(max : maxd, maxs)
   {
     const int t = omp_get_thread_num();
-    const std::size_t i0 = SPL[t], i1 = SPL[t + 1];
-    for (int b = 0; b < nz; ++b) {
-      const std::size_t lo = std::max<std::size_t>(i0, CS[b * layer]), hi = std::min<std::size_t>(i1, CS[(b + 1) * layer]);
-      const double sx = ts * U[b].x, sy = ts * U[b].y;
-      for (std::size_t i = lo; i < hi; ++i) {
-        V3 x = X[i];
-        if (!FR[i]) {
-          V3 v = V[i], w = W[i];
-          v.x += dtf * im * F[i].x, v.y += dtf * im * F[i].y, v.z += dtf * im * F[i].z;
-          w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
-          x.x += dt * v.x, x.y += dt * v.y, x.z += dt * v.z;
-          V[i] = v, W[i] = w, X[i] = x;
-        }
-        const V3 xr = XR[i];
-        const double ddx = x.x - xr.x, ddy = x.y - xr.y, ddz = x.z - xr.z;
-        const double ex = ddx - sx, ey = ddy - sy;
-        maxd = std::max(maxd, ddx * ddx + ddy * ddy + ddz * ddz);
-        maxs = std::max(maxs, ex * ex + ey * ey + ddz * ddz);  // base grains too: delta = -S
-      }
-    }
+    const Displacement d = drift_range(split_[t], split_[t + 1], ts);
+    maxd = std::max(maxd, d.d2), maxs = std::max(maxs, d.s2);
   }
-  ++step_;
-  if (!list_valid(maxd, maxs, ts)) rebuild();  // wraps and re-orders the arrays
-  forces(true);               // with the closing half kick of each thread's grains
+  disp_ = {maxd, maxs};
+}
+
+// Velocity Verlet, the closing half kick of a step fused with the opening half kick and the drift
+// of the next (same arithmetic, in the same order, as separate steps: bit for bit the same), each
+// thread on its own grains while their data are in its cache. Between calls the state is synchronous.
+void System::run(long nsteps) {
+  if (nsteps <= 0) return;
+  if (!ready_) setup();
+  peak_overlap_ = 0;
+  drift();
+  for (long s = 0; s < nsteps; ++s) {
+    ++step_;
+    if (!list_valid(disp_.d2, disp_.s2, static_cast<double>(step_ - build_step_) * d_.dt))
+      rebuild();  // wraps and re-orders the arrays
+    forces(true, s + 1 < nsteps);
+    peak_overlap_ = std::max(peak_overlap_, max_overlap_);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -140,6 +140,34 @@ TEST(DemSystem, SameBitsForAGivenThreadCount) {
   EXPECT_EQ(a.tag.size(), c.tag.size());
 }
 
+// run(n) fuses each step's closing half kick with the next step's opening kick and drift: the
+// same arithmetic in the same order as n calls of step(), so the same bits (2 threads, 900 grains).
+TEST(DemSystem, FusedRunEqualsSingleSteps) {
+  const int nt = omp_get_max_threads();
+  omp_set_num_threads(2);
+  auto make = [] {
+    ContactParams cp;
+    System s(cp, Box{12, 12});
+    s.set_theta(30.0);
+    add_flat_frozen_layer(s, 0.0);
+    Rng rng(5);
+    add_lattice(s, 900, 0.6, 1.1, 0.04, 0.5, rng);
+    s.setup();
+    return s;
+  };
+  System a = make(), b = make();
+  a.run(700);
+  for (int k = 0; k < 700; ++k) b.step();
+  omp_set_num_threads(nt);
+  EXPECT_GT(a.rebuilds(), 5);
+  EXPECT_EQ(a.rebuilds(), b.rebuilds());
+  EXPECT_TRUE(same_bits(a.x(), b.x()));
+  EXPECT_TRUE(same_bits(a.v(), b.v()));
+  EXPECT_TRUE(same_bits(a.w(), b.w()));
+  EXPECT_TRUE(same_bits(a.f(), b.f()));
+  EXPECT_TRUE(same_bits(a.shear(), b.shear()));
+}
+
 TEST(DemSystem, RestoreContinuesBitForBit) {
   ContactParams cp;
   auto make = [&] {

@@ -13,6 +13,7 @@
 // gamma_n follows from the restitution e of a grain-grain collision; dt = dt_fraction * t_c.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace stripes::dem {
@@ -81,10 +82,8 @@ class System {
   // Builds the neighbour list and the forces at the current state (call after adding particles).
   void setup();
   // One velocity-Verlet step.
-  void step();
-  void run(long nsteps) {
-    for (long s = 0; s < nsteps; ++s) step();
-  }
+  void step() { run(1); }
+  void run(long nsteps);  // the state is synchronous (x, v, w at the same time) when it returns
 
   // State. The arrays are sorted by neighbour cell at every list build (tag() maps to the order of
   // addition): index order is spatial order, so a grain's partners lie nearby in memory.
@@ -115,7 +114,8 @@ class System {
   const ContactParams& contact() const { return cp_; }
   const Box& box() const { return box_; }
   const NeighbourParams& neighbour() const { return np_; }
-  double max_overlap() const { return max_overlap_; }  // over the last force evaluation [d]
+  double max_overlap() const { return max_overlap_; }    // over the last force evaluation [d]
+  double peak_overlap() const { return peak_overlap_; }  // over the steps of the last run() [d]
   long rebuilds() const { return rebuilds_; }
 
   // Diagnostics.
@@ -155,7 +155,15 @@ class System {
   void set_split(int threads);           // split_: equal estimated work per thread
   void set_stream();                     // stream_ from the velocities at a build
   int threads() const;
-  void forces(bool kick);  // kick: also the closing half kick (fused, one parallel region)
+  std::pair<std::size_t, std::size_t> own_range(int t, int nt) const;
+  // kick: also the closing half kick; drift_after: then the next step's opening kick and drift
+  // (all fused, one parallel region)
+  void forces(bool kick, bool drift_after = false);
+  struct Displacement {
+    double d2 = 0, s2 = 0;  // largest squared displacement since the build: plain, mean-flow frame
+  };
+  Displacement drift_range(std::size_t i0, std::size_t i1, double ts);
+  void drift();  // all grains, into disp_
 
   ContactParams cp_;
   Derived d_;
@@ -192,15 +200,18 @@ class System {
   // work arrays kept between builds (no allocation and page faults on the way)
   std::vector<std::vector<Pair>> ws_buf_;  // per thread: the pairs of its grains
   std::vector<std::int32_t> ws_fill_;
-  std::vector<V3> ws_v3_;
-  std::vector<std::int64_t> ws_tag_;
-  std::vector<std::uint8_t> ws_fr_;
+  struct Scratch {  // the per-grain arrays in the new order, swapped in
+    std::vector<V3> x, v, w, f, t;
+    std::vector<std::int64_t> tag;
+    std::vector<std::uint8_t> fr;
+  } ws_;
   std::vector<std::int32_t> old_start_;             // the previous list, for the spring hand-over
   std::vector<Pair> old_pairs_;
   std::vector<V3> old_shear_;
 
   long step_ = 0, rebuilds_ = 0;
-  double max_overlap_ = 0;
+  double max_overlap_ = 0, peak_overlap_ = 0;
+  Displacement disp_;
   bool ready_ = false;
 };
 
