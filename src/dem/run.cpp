@@ -2,10 +2,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "stripes/io/h5.hpp"
@@ -222,20 +224,33 @@ RunResult run_loop(System& s, const RunConfig& cfg, Series& series, const std::v
     std::snprintf(buf, sizeof buf, "_%09ld.h5", s.step_count());
     write_snapshot(cfg.snapshot_prefix + buf, s, cfg);
   };
+  // Steps run in chunks up to the next step where anything is due (a sample, a checkpoint, the
+  // health scan every 10 steps): System::run fuses the steps of a chunk.
+  auto next_due = [&](long k) {
+    auto up = [k](long every) { return every > 0 ? (k / every + 1) * every : std::numeric_limits<long>::max(); };
+    long next = std::min(up(10), cfg.end_step);
+    for (const Observer* o : observers) next = std::min(next, up(o->every()));
+    next = std::min({next, up(cfg.series_every), up(cfg.snapshot_every), up(cfg.checkpoint_every)});
+    return next;
+  };
   while (s.step_count() < cfg.end_step) {
-    s.step();
+    s.run(next_due(s.step_count()) - s.step_count());
     const long k = s.step_count();
-    // explosion detection: overlap every step (it is computed anyway), a full scan every 10 steps
-    if (s.max_overlap() > cfg.overlap_fail || !std::isfinite(s.max_overlap())) {
+    // explosion detection: the largest overlap of every step (computed anyway), a full scan after
+    // every chunk (at most 10 steps)
+    if (s.peak_overlap() > cfg.overlap_fail || !std::isfinite(s.peak_overlap())) {
       const std::string what = s.check_health(cfg.overlap_fail, cfg.z_base - 2.0);
-      return {RunResult::End::explosion, what.empty() ? "non-finite overlap" : what, k};
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "overlap %.4f d exceeded %.4f d in the 10 steps before step %ld", s.peak_overlap(),
+                    cfg.overlap_fail, k);
+      return {RunResult::End::explosion, what.empty() ? std::string(buf) : what, k};
     }
-    if (s.max_overlap() > warned) {
+    if (s.peak_overlap() > warned) {
       std::fprintf(stderr, "dem run: warning: overlap %.4f d exceeds %.3f d at t = %.4f (stiffness too low?)\n",
-                   s.max_overlap(), cfg.overlap_warn, s.time());
-      warned = std::max(warned * 1.5, s.max_overlap());
+                   s.peak_overlap(), cfg.overlap_warn, s.time());
+      warned = std::max(warned * 1.5, s.peak_overlap());
     }
-    if (k % 10 == 0) {
+    {
       const std::string what = s.check_health(cfg.overlap_fail, cfg.z_base - 2.0);
       if (!what.empty()) return {RunResult::End::explosion, what, k};
     }
