@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# No floating-point contraction: GCC fuses a*b+c into an FMA by default in C++ (even with
+# -std=c++20) wherever the target has FMA, i.e. in the AVX2/AVX-512 clones of the DEM kernels and
+# not in the baseline ones, and differently in a vector loop and its remainder. The DEM promises the
+# same bits for a given thread count whatever the instruction set (tested), so every a*b+c is
+# rounded twice, as written.
+add_compile_options($<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>)
 
 # Every dependency comes from Debian 12 packages (see scripts/setup.sh).
 find_package(PkgConfig REQUIRED)

@@ -9,22 +9,23 @@
 //
 // The pairs in contact are gathered into batches (structure of arrays) and the contact law runs
 // over a batch as one branch-free loop that the compiler vectorises; it is compiled for AVX-512,
-// AVX2 and baseline x86-64 and picked at run time. Strict ISO C++ (no -ffast-math, no FP
-// contraction) keeps every lane's arithmetic exactly the scalar one: same bits on every machine.
-
+// AVX2 and baseline x86-64 and picked at run time. No -ffast-math and no FP contraction
+// (-ffp-contract=off, CMakeLists.txt) keep every lane's arithmetic exactly the scalar one: the same
+// bits on every machine.
 //
 // Two stages per batch: the distance test of every listed pair writes only what it needs (pair,
 // separation) into the next batch slot, which only a contact keeps; the velocities, spins and
 // springs are gathered for the contacts alone. A pair that is not in contact forgets its spring
 // (touch_ marks the ones that may hold one, so the others cost no store).
 #include <omp.h>
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
 #endif
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 #include "detail.hpp"
 #include "stripes/dem/system.hpp"
@@ -36,17 +37,18 @@ using detail::operator*;
 namespace {
 
 constexpr int kBatch = 64;
+constexpr int kPad = 8;  // room for one vector of candidates past a nearly full batch
 
 struct Batch {
   int n = 0;
-  std::int32_t k[kBatch], i[kBatch], j[kBatch];
-  double dx[kBatch], dy[kBatch], dz[kBatch], rsq[kBatch], meff[kBatch];
-  double vx[kBatch], vy[kBatch], vz[kBatch];  // v_i - v_j, then the contact-point tangential velocity
-  double wx[kBatch], wy[kBatch], wz[kBatch];  // w_i + w_j
-  double sx[kBatch], sy[kBatch], sz[kBatch];  // tangential spring: in, then out
-  double r[kBatch], rinv[kBatch], ccel[kBatch], fs2[kBatch], fsm[kBatch], fn[kBatch];
-  double had[kBatch];  // 1: the spring was non-zero before projection
-  double fx[kBatch], fy[kBatch], fz[kBatch], tx[kBatch], ty[kBatch], tz[kBatch], ov[kBatch];
+  std::int32_t k[kBatch + kPad], i[kBatch + kPad], j[kBatch + kPad];
+  double dx[kBatch + kPad], dy[kBatch + kPad], dz[kBatch + kPad], rsq[kBatch + kPad], meff[kBatch + kPad];
+  double vx[kBatch + kPad], vy[kBatch + kPad], vz[kBatch + kPad];  // v_i - v_j, then the contact-point tangential velocity
+  double wx[kBatch + kPad], wy[kBatch + kPad], wz[kBatch + kPad];  // w_i + w_j
+  double sx[kBatch + kPad], sy[kBatch + kPad], sz[kBatch + kPad];  // tangential spring: in, then out
+  double r[kBatch + kPad], rinv[kBatch + kPad], ccel[kBatch + kPad], fs2[kBatch + kPad], fsm[kBatch + kPad], fn[kBatch + kPad];
+  double had[kBatch + kPad];  // 1: the spring was non-zero before projection
+  double fx[kBatch + kPad], fy[kBatch + kPad], fz[kBatch + kPad], tx[kBatch + kPad], ty[kBatch + kPad], tz[kBatch + kPad], ov[kBatch + kPad];
 };
 
 struct Law {
@@ -144,8 +146,124 @@ void contact_law(Batch& b, const Law& L) {
   law_part2(b, L);
 }
 
-}  // namespace
 
+// The distance test of the listed pairs of grains [i0, i1): each pair is written to the next batch
+// slot, which only a contact (rsq < 1) keeps; `flush` empties the batch when fewer than kPad slots
+// are left. A pair out of contact with a possibly non-zero spring (touch) has it cleared. Two
+// versions, the same arithmetic in the same order (so the same bits): scalar, and AVX-512 over
+// eight pairs at a time (gathers of the partners' positions, in-register compaction).
+struct PairScan {
+  const V3* X;
+  const Pair* P;
+  const std::int32_t* S;
+  V3* SH;
+  std::uint8_t* TO;
+  V3* PF;  // non-null: zero the kept pair forces of every pair (set again for contacts)
+  double lx, ly, hx, hy;
+};
+
+template <class Flush>
+void scan_scalar(const PairScan& c, std::size_t i0, std::size_t i1, Batch& b, Flush&& flush) {
+  for (std::size_t i = i0; i < i1; ++i) {
+    const V3 xi = c.X[i];
+    const std::int32_t ii = static_cast<std::int32_t>(i);
+    for (std::int32_t k = c.S[i]; k < c.S[i + 1]; ++k) {
+      const std::int32_t j = c.P[k].j;
+      const V3 xj = c.X[j];
+      double dx = xi.x - xj.x, dy = xi.y - xj.y;
+      const double dz = xi.z - xj.z;
+      if (dx > c.hx) dx -= c.lx;
+      else if (dx < -c.hx) dx += c.lx;
+      if (dy > c.hy) dy -= c.ly;
+      else if (dy < -c.hy) dy += c.ly;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int q = b.n;
+      b.k[q] = k, b.i[q] = ii, b.j[q] = j;
+      b.dx[q] = dx, b.dy[q] = dy, b.dz[q] = dz, b.rsq[q] = rsq;
+      const int contact = rsq < 1.0;
+      // the contact has opened (rare): a predictable branch on both conditions at once
+      if ((contact ^ 1) & c.TO[k]) c.SH[k] = {}, c.TO[k] = 0;
+      if (c.PF) c.PF[k] = {};
+      b.n += contact;
+      if (b.n > kBatch - kPad) flush();
+    }
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define STRIPES_DEM_AVX512 1
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC 12's own _mm512_undefined_* in the headers
+template <class Flush>
+__attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,popcnt"))) void scan_avx512(const PairScan& c, std::size_t i0,
+                                                                                      std::size_t i1, Batch& b,
+                                                                                      Flush&& flush) {
+  const __m512d lx = _mm512_set1_pd(c.lx), ly = _mm512_set1_pd(c.ly), hx = _mm512_set1_pd(c.hx),
+                hy = _mm512_set1_pd(c.hy), mhx = _mm512_set1_pd(-c.hx), mhy = _mm512_set1_pd(-c.hy),
+                one = _mm512_set1_pd(1.0);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), three = _mm256_set1_epi32(3);
+  const double* base = &c.X[0].x;
+  // eight consecutive pairs of the thread's range at a time, whatever their first grain
+  const std::int32_t k0 = c.S[i0], k1 = c.S[i1];
+  for (std::int32_t k = k0; k < k1; k += 8) {
+    const int m = std::min(8, k1 - k);
+    const __mmask8 live = static_cast<__mmask8>((1u << m) - 1);
+    const __m512i pr = _mm512_maskz_loadu_epi64(live, c.P + k);  // Pair {i, j}: i low, j high
+    const __m256i iv = _mm512_cvtepi64_epi32(pr), jv = _mm512_cvtepi64_epi32(_mm512_srli_epi64(pr, 32));
+    const __m256i i3 = _mm256_mullo_epi32(iv, three), j3 = _mm256_mullo_epi32(jv, three);
+    const __m512d z = _mm512_setzero_pd();
+    const __m512d xi = _mm512_mask_i32gather_pd(z, live, i3, base, 8);
+    const __m512d yi = _mm512_mask_i32gather_pd(z, live, i3, base + 1, 8);
+    const __m512d zi = _mm512_mask_i32gather_pd(z, live, i3, base + 2, 8);
+    const __m512d xj = _mm512_mask_i32gather_pd(z, live, j3, base, 8);
+    const __m512d yj = _mm512_mask_i32gather_pd(z, live, j3, base + 1, 8);
+    const __m512d zj = _mm512_mask_i32gather_pd(z, live, j3, base + 2, 8);
+    __m512d dx = _mm512_sub_pd(xi, xj), dy = _mm512_sub_pd(yi, yj);
+    const __m512d dz = _mm512_sub_pd(zi, zj);
+    // minimum image, exactly the scalar if / else if
+    const __mmask8 gx = _mm512_cmp_pd_mask(dx, hx, _CMP_GT_OQ);
+    const __mmask8 lxm = _mm512_cmp_pd_mask(dx, mhx, _CMP_LT_OQ) & static_cast<__mmask8>(~gx);
+    dx = _mm512_mask_sub_pd(dx, gx, dx, lx);
+    dx = _mm512_mask_add_pd(dx, lxm, dx, lx);
+    const __mmask8 gy = _mm512_cmp_pd_mask(dy, hy, _CMP_GT_OQ);
+    const __mmask8 lym = _mm512_cmp_pd_mask(dy, mhy, _CMP_LT_OQ) & static_cast<__mmask8>(~gy);
+    dy = _mm512_mask_sub_pd(dy, gy, dy, ly);
+    dy = _mm512_mask_add_pd(dy, lym, dy, ly);
+    const __m512d rsq = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __mmask8 contact = _mm512_cmp_pd_mask(rsq, one, _CMP_LT_OQ) & live;
+    // springs of contacts that opened (rare)
+    const __m128i touch = _mm_maskz_loadu_epi8(live, c.TO + k);
+    const __mmask8 opened = static_cast<__mmask8>(_mm_test_epi8_mask(touch, touch) & ~contact & live);
+    if (opened)
+      for (int l = 0; l < m; ++l)
+        if (opened >> l & 1) c.SH[k + l] = {}, c.TO[k + l] = 0;
+    if (c.PF)
+      for (int l = 0; l < m; ++l) c.PF[k + l] = {};
+    // compaction in registers (a compress to memory is slow on some cores), full-width stores
+    const int q = b.n;
+    const __m256i kv = _mm256_add_epi32(_mm256_set1_epi32(k), lane);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.k + q), _mm256_maskz_compress_epi32(contact, kv));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + q), _mm256_maskz_compress_epi32(contact, iv));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + q), _mm256_maskz_compress_epi32(contact, jv));
+    _mm512_storeu_pd(b.dx + q, _mm512_maskz_compress_pd(contact, dx));
+    _mm512_storeu_pd(b.dy + q, _mm512_maskz_compress_pd(contact, dy));
+    _mm512_storeu_pd(b.dz + q, _mm512_maskz_compress_pd(contact, dz));
+    _mm512_storeu_pd(b.rsq + q, _mm512_maskz_compress_pd(contact, rsq));
+    b.n += _mm_popcnt_u32(contact);
+    if (b.n > kBatch - kPad) flush();
+  }
+}
+#pragma GCC diagnostic pop
+
+bool have_avx512() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
+                          !std::getenv("STRIPES_DEM_NO_AVX512");
+  return yes;
+}
+#endif
+
+}  // namespace
 
 void System::forces(bool kick, bool drift_after) {
   Law law{d_.kn, d_.kt, d_.mu, d_.gamma_n, d_.gamma_t, d_.dt, kRadius, d_.kt > 0 ? d_.gamma_t / d_.kt : 0.0};
@@ -210,30 +328,13 @@ void System::forces(bool kick, bool drift_after) {
       b.n = 0;
     };
     for (std::size_t i = i0; i < i1; ++i) F[i] = FR[i] ? V3{} : mg, T[i] = {};
-    for (std::size_t i = i0; i < i1; ++i) {
-      const V3 xi = X[i];
-      const std::int32_t ii = static_cast<std::int32_t>(i);
-      for (std::int32_t k = S[i]; k < S[i + 1]; ++k) {
-        const std::int32_t j = P[k].j;
-        const V3 xj = X[j];
-        double dx = xi.x - xj.x, dy = xi.y - xj.y;
-        const double dz = xi.z - xj.z;
-        if (dx > hx) dx -= lx;
-        else if (dx < -hx) dx += lx;
-        if (dy > hy) dy -= ly;
-        else if (dy < -hy) dy += ly;
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        const int q = b.n;
-        b.k[q] = k, b.i[q] = ii, b.j[q] = j;
-        b.dx[q] = dx, b.dy[q] = dy, b.dz[q] = dz, b.rsq[q] = rsq;
-        const int contact = rsq < 1.0;
-        // the contact has opened (rare): a predictable branch on both conditions at once
-        if ((contact ^ 1) & TO[k]) SH[k] = {}, TO[k] = 0;
-        if (keep) PF[k] = {};
-        b.n += contact;
-        if (b.n == kBatch) flush();
-      }
-    }
+    const PairScan scan{X, P, S, SH, TO, keep ? PF : nullptr, lx, ly, hx, hy};
+#ifdef STRIPES_DEM_AVX512
+    if (have_avx512()) scan_avx512(scan, i0, i1, b, flush);
+    else scan_scalar(scan, i0, i1, b, flush);
+#else
+    scan_scalar(scan, i0, i1, b, flush);
+#endif
     if (b.n) flush();
     if (wall)
       for (std::size_t i = i0; i < i1; ++i) {

@@ -61,7 +61,9 @@ TEST(Column, SpectralConvergenceOnSmoothField) {
     Eigen::VectorXd f = c.z_nodes().array().exp();
     const double err = (c.node_to_flux_dz() * f - Eigen::VectorXd(c.z_flux().array().exp())).cwiseAbs().maxCoeff();
     std::printf("n = %2d  max error of d/dz exp(z) = %.3e  ratio = %.1f\n", n, err, prev / err);
-    if (n > 4 && prev > 1e-10) EXPECT_GT(prev / err, 100.0);  // until the round-off floor
+    if (n > 4 && prev > 1e-10) {
+      EXPECT_GT(prev / err, 100.0);  // until the round-off floor
+    }
     prev = err;
   }
   EXPECT_LT(prev, 1e-12);

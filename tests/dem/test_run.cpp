@@ -180,6 +180,20 @@ TEST(DemRun, ResumeAfterSigkillAndSigtermIsBitwise) {
   expect_same_final(ref, t);
 }
 
+// The AVX-512 distance test and its scalar twin do the same arithmetic in the same order: a run
+// gives the same bits with either (STRIPES_DEM_NO_AVX512 selects the scalar one; on a machine
+// without AVX-512 both runs take the scalar path and the test holds trivially).
+TEST(DemRun, VectorAndScalarPairScansGiveTheSameBits) {
+  const std::string a = (workdir() / "simd.h5").string(), b = (workdir() / "scalar.h5").string();
+  ASSERT_EQ(run(run_args(a, {"-dem_t_end", "10", "-dem_fresh", "-dem_checkpoint_dt", "0"}), "simd.log"), 0)
+      << slurp(workdir() / "simd.log");
+  ::setenv("STRIPES_DEM_NO_AVX512", "1", 1);
+  const int rc = run(run_args(b, {"-dem_t_end", "10", "-dem_fresh", "-dem_checkpoint_dt", "0"}), "scalar.log");
+  ::unsetenv("STRIPES_DEM_NO_AVX512");
+  ASSERT_EQ(rc, 0) << slurp(workdir() / "scalar.log");
+  expect_same_final(a, b);
+}
+
 TEST(DemRun, ExplosionStopsWithAMessage) {
   // far too soft: overlaps pass the failure bound while the grains land on the base
   const std::string out = (workdir() / "soft.h5").string();

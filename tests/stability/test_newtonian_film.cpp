@@ -103,7 +103,9 @@ TEST(NewtonianFilm, ExponentialConvergenceTable) {
     const auto ev = test::qz(test::solved(ph, n, column::Map::linear), 0.0, k);
     const double err = std::abs(ev[0].sigma - ref);
     std::printf("%6d %24.16f %12.3e %10.1f\n", n, ev[0].sigma.real(), err, prev > 0 ? prev / err : 0.0);
-    if (prev > 1e-11) EXPECT_GT(prev / err, 8.0) << "n = " << n;  // geometric decay, not algebraic
+    if (prev > 1e-11) {
+      EXPECT_GT(prev / err, 8.0) << "n = " << n;  // geometric decay, not algebraic
+    }
     prev = err;
   }
   EXPECT_LT(prev, 1e-12);
