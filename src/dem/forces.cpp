@@ -318,7 +318,7 @@ void System::forces(bool kick, bool drift_after) {
         maxov = std::max(maxov, b.ov[q]);
         F[i].x += fp.x, F[i].y += fp.y, F[i].z += fp.z;
         T[i].x += tp.x, T[i].y += tp.y, T[i].z += tp.z;
-        if (static_cast<std::size_t>(j) < i1) {  // j > i >= i0: in this thread's range
+        if (static_cast<std::size_t>(j) >= i0 && static_cast<std::size_t>(j) < i1) {  // in this thread's range
           F[j].x -= fp.x, F[j].y -= fp.y, F[j].z -= fp.z;
           T[j].x += tp.x, T[j].y += tp.y, T[j].z += tp.z;
         } else {

@@ -5,7 +5,8 @@
 // A cell's grains are then contiguous, the three x-adjacent cells of a row are one contiguous
 // range, and a grain's partners lie nearby in memory: the half stencil (the rest of the own cell
 // and the 13 cells ahead) is scanned as at most 5 ranges (a few more across the periodic seam),
-// each with one image shift, and every partner has a higher index (i < j). The springs follow
+// each with one image shift; a partner has a higher index except across the periodic seams of a
+// layer (the next cell in x or row in y wraps to the start of the layer). The springs follow
 // their pair through the re-ordering: the old list is kept under the old indices and looked up
 // through the permutation.
 #include <omp.h>

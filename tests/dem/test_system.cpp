@@ -140,6 +140,45 @@ TEST(DemSystem, SameBitsForAGivenThreadCount) {
   EXPECT_EQ(a.tag.size(), c.tag.size());
 }
 
+// 1 and 2 threads: from the same settled pile (contacts across the thread boundary and across the
+// periodic seams of the cell layers), one step gives the same forces up to the summation order of
+// the reactions at the boundary. A reaction applied by the wrong thread is lost or raced: an O(1)
+// change of a force.
+TEST(DemSystem, OneAndTwoThreadsGiveTheSameForces) {
+  const int nt = omp_get_max_threads();
+  omp_set_num_threads(1);
+  ContactParams cp;
+  System s(cp, Box{12, 12});
+  s.set_theta(30.0);
+  add_flat_frozen_layer(s, 0.0);
+  Rng rng(5);
+  add_lattice(s, 900, 0.6, 1.1, 0.04, 0.5, rng);
+  s.setup();
+  s.run(3000);  // the grains have landed: a dense, sliding pile
+  const System::State st = s.state();
+  auto one_step = [&](int threads) {
+    omp_set_num_threads(threads);
+    System t(cp, Box{12, 12});
+    t.set_theta(30.0);
+    t.restore(st);
+    t.step();
+    return t;
+  };
+  const System a = one_step(1), b = one_step(2);
+  omp_set_num_threads(nt);
+  ASSERT_EQ(a.tag(), b.tag());
+  double df = 0, fmax = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    df = std::max({df, std::fabs(a.f()[i].x - b.f()[i].x), std::fabs(a.f()[i].y - b.f()[i].y),
+                   std::fabs(a.f()[i].z - b.f()[i].z)});
+    fmax = std::max({fmax, std::fabs(a.f()[i].x), std::fabs(a.f()[i].y), std::fabs(a.f()[i].z)});
+  }
+  std::printf("1 vs 2 threads, one step from a pile with %zu pairs: max |dF| = %.3e (max |F| = %.3g)\n",
+              a.pairs().size(), df, fmax);
+  EXPECT_GT(a.pairs().size(), 2000u);
+  EXPECT_LT(df, 1e-12 * fmax);
+}
+
 // run(n) fuses each step's closing half kick with the next step's opening kick and drift: the
 // same arithmetic in the same order as n calls of step(), so the same bits (2 threads, 900 grains).
 TEST(DemSystem, FusedRunEqualsSingleSteps) {

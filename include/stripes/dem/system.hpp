@@ -58,7 +58,7 @@ struct NeighbourParams {
   bool streaming = true;
 };
 
-// A pair of the neighbour list (array indices, i < j; the spring is in System::shear()).
+// A pair of the neighbour list (array indices; the spring is in System::shear()).
 struct Pair {
   std::int32_t i, j;
 };
