@@ -209,9 +209,11 @@ int bench_fn(Context& ctx) {
               s0.size(), nfrozen, c.box.lx, c.box.ly, c.theta, d.kn, d.kt, c.contact.e, d.gamma_n, d.gamma_t, d.mu,
               d.dt, 1.0 / c.contact.dt_fraction, c.bench_steps);
   std::printf("bench dem: same start for both: %s, spatially sorted, no contact history\n", data.c_str());
-  std::printf("bench dem: stripes: Verlet half list, skin %.3g d, rebuilt when a grain moved skin/2 (checked every "
-              "step), linked cells of %.3g d, arrays sorted by cell at every build, base-base pairs never listed\n",
-              c.neighbour.skin, 1.0 + c.neighbour.skin);
+  std::printf("bench dem: stripes: Verlet half list, skin %.3g d, linked cells of %.3g d, arrays sorted by cell at every "
+              "build, base-base pairs never listed; checked every step, rebuilt only when %s\n",
+              c.neighbour.skin, 1.0 + c.neighbour.skin,
+              c.neighbour.streaming ? "neither 'no grain moved skin/2' nor the mean-flow-frame test (docs/dem.md) holds"
+                                    : "a grain moved skin/2 (-dem_list_streaming false)");
   std::printf("bench dem: LAMMPS:  neighbor %.3g bin, neigh_modify delay 0 every 1 check yes exclude type 2 2, "
               "atom_modify sort %d, newton on, comm_modify vel yes, fix freeze on the base (deck: %s)\n",
               c.neighbour.skin, deck.sort_every, (dir / "in.dem").c_str());

@@ -37,7 +37,7 @@ struct DemCase {
   // benchmark (`bench dem`)
   double bench_develop = 20.0; // flow development before timing, if no developed state is given
   long bench_steps = 2000;     // timed steps per code and core count
-  int bench_repeat = 3;        // interleaved rounds; the best of each is reported
+  int bench_repeat = 5;        // interleaved rounds; the best of each is reported
   std::string bench_start;     // a `dem run` output/checkpoint to start from ("" : develop)
   std::string lammps = "lmp";  // LAMMPS executable ("" : skip LAMMPS)
   std::string bench_dir;       // where the LAMMPS deck and data go ("" : out/<case>_bench_dem)
