@@ -354,6 +354,12 @@ void System::forces(bool kick, bool drift_after) {
         T[i].x += R * fty, T[i].y -= R * ftx;
         maxov = std::max(maxov, del);
       }
+    // The grains that receive no reaction from another thread are complete: their kick and drift
+    // need not wait for the barrier (the same arithmetic as after it).
+    if (kick) {
+      const Displacement d = kick_drift(i0, i1, ts, true, drift_after, tn > 1 ? 1 : 0);
+      maxd = d.d2, maxs = d.s2;
+    }
     if (tn > 1) {
 #pragma omp barrier
       for (int u = 0; u < tn; ++u) {
@@ -364,19 +370,9 @@ void System::forces(bool kick, bool drift_after) {
             T[r.j].x += r.t.x, T[r.j].y += r.t.y, T[r.j].z += r.t.z;
           }
       }
-    }
-    if (kick) {  // the closing half kick of velocity Verlet, for this thread's (now complete) grains
-      const double dtf = 0.5 * d_.dt, im = 1.0 / kMass, ii = 1.0 / kInertia;
-      V3* VV = v_.data();
-      V3* WW = w_.data();
-      for (std::size_t i = i0; i < i1; ++i) {
-        if (FR[i]) continue;
-        VV[i].x += dtf * im * F[i].x, VV[i].y += dtf * im * F[i].y, VV[i].z += dtf * im * F[i].z;
-        WW[i].x += dtf * ii * T[i].x, WW[i].y += dtf * ii * T[i].y, WW[i].z += dtf * ii * T[i].z;
-      }
-      if (drift_after) {
-        const Displacement d = drift_range(i0, i1, ts);
-        maxd = d.d2, maxs = d.s2;
+      if (kick) {
+        const Displacement d = kick_drift(i0, i1, ts, true, drift_after, 2);
+        maxd = std::max(maxd, d.d2), maxs = std::max(maxs, d.s2);
       }
     }
   }

@@ -306,6 +306,15 @@ void System::set_split(int nt) {
     acc += work_[i];
   }
   while (u < nt) split_[u++] = n;
+  // grains that receive a reaction from another thread's pairs: kicked after the barrier
+  late_.assign(n, 0);
+  if (nt > 1)
+    for (int t = 0; t < nt; ++t)
+      for (std::size_t i = split_[t]; i < split_[t + 1]; ++i)
+        for (std::int32_t k = start_[i]; k < start_[i + 1]; ++k) {
+          const std::size_t j = static_cast<std::size_t>(pairs_[k].j);
+          if (j < split_[t] || j >= split_[t + 1]) late_[j] = 1;
+        }
 }
 
 }  // namespace stripes::dem

@@ -95,11 +95,15 @@ bool System::list_valid(double max_d2, double max_s2, double t_since_build) cons
   return 2 * std::sqrt(max_s2) + t_since_build * stream_jump_ <= skin;
 }
 
-// The opening half kick and the drift of grains [i0, i1), and their displacements since the build:
-// plain, and in the mean-flow frame (the stream of the grain's cell layer at the build, times the
-// time since the build, ts). The arrays are in cell order since the build, so a layer is a
-// contiguous range of grains.
-System::Displacement System::drift_range(std::size_t i0, std::size_t i1, double ts) {
+// Velocity Verlet for grains [i0, i1): the closing half kick of the step just computed (`closing`),
+// then the opening half kick and the drift of the next (`opening`), each grain's arithmetic in that
+// order. `pass` selects the grains: 0 all, 1 those whose forces are complete after their own
+// thread's pairs (no reaction from another thread), 2 the others. With `opening`, also the largest
+// displacements since the build: plain, and in the mean-flow frame (the stream of the grain's cell
+// layer at the build, times the time since the build, ts). The arrays are in cell order since the
+// build, so a layer is a contiguous range of grains.
+System::Displacement System::kick_drift(std::size_t i0, std::size_t i1, double ts, bool closing, bool opening,
+                                        int pass) {
   const double dt = d_.dt, dtf = 0.5 * dt, im = 1.0 / kMass, ii = 1.0 / kInertia;
   V3* X = x_.data();
   V3* V = v_.data();
@@ -108,6 +112,7 @@ System::Displacement System::drift_range(std::size_t i0, std::size_t i1, double 
   const V3* T = t_.data();
   const V3* XR = xref_.data();
   const std::uint8_t* FR = frozen_.data();
+  const std::uint8_t* LT = late_.data();
   const V3* U = stream_.data();
   const std::int32_t* CS = cstart_.data();
   const std::size_t layer = static_cast<std::size_t>(cells_.nx) * cells_.ny;
@@ -116,14 +121,23 @@ System::Displacement System::drift_range(std::size_t i0, std::size_t i1, double 
     const std::size_t lo = std::max<std::size_t>(i0, CS[b * layer]), hi = std::min<std::size_t>(i1, CS[(b + 1) * layer]);
     const double sx = ts * U[b].x, sy = ts * U[b].y;
     for (std::size_t i = lo; i < hi; ++i) {
+      if (pass != 0 && (LT[i] != 0) != (pass == 2)) continue;
       V3 x = X[i];
       if (!FR[i]) {
         V3 v = V[i], w = W[i];
-        v.x += dtf * im * F[i].x, v.y += dtf * im * F[i].y, v.z += dtf * im * F[i].z;
-        w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
-        x.x += dt * v.x, x.y += dt * v.y, x.z += dt * v.z;
-        V[i] = v, W[i] = w, X[i] = x;
+        if (closing) {
+          v.x += dtf * im * F[i].x, v.y += dtf * im * F[i].y, v.z += dtf * im * F[i].z;
+          w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
+        }
+        if (opening) {
+          v.x += dtf * im * F[i].x, v.y += dtf * im * F[i].y, v.z += dtf * im * F[i].z;
+          w.x += dtf * ii * T[i].x, w.y += dtf * ii * T[i].y, w.z += dtf * ii * T[i].z;
+          x.x += dt * v.x, x.y += dt * v.y, x.z += dt * v.z;
+          X[i] = x;
+        }
+        V[i] = v, W[i] = w;
       }
+      if (!opening) continue;
       const V3 xr = XR[i];
       const double ddx = x.x - xr.x, ddy = x.y - xr.y, ddz = x.z - xr.z;
       const double ex = ddx - sx, ey = ddy - sy;
@@ -142,7 +156,7 @@ void System::drift() {
 #pragma omp parallel num_threads(nt) reduction(max : maxd, maxs)
   {
     const int t = omp_get_thread_num();
-    const Displacement d = drift_range(split_[t], split_[t + 1], ts);
+    const Displacement d = kick_drift(split_[t], split_[t + 1], ts, false, true, 0);
     maxd = std::max(maxd, d.d2), maxs = std::max(maxs, d.s2);
   }
   disp_ = {maxd, maxs};

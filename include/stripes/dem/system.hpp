@@ -162,7 +162,7 @@ class System {
   struct Displacement {
     double d2 = 0, s2 = 0;  // largest squared displacement since the build: plain, mean-flow frame
   };
-  Displacement drift_range(std::size_t i0, std::size_t i1, double ts);
+  Displacement kick_drift(std::size_t i0, std::size_t i1, double ts, bool closing, bool opening, int pass);
   void drift();  // all grains, into disp_
 
   ContactParams cp_;
@@ -190,6 +190,7 @@ class System {
   std::vector<std::vector<Remote>> remote_;  // per thread: reactions on other threads' grains
   std::vector<double> work_;         // per grain: estimated force work, from the last build
   std::vector<std::size_t> split_;   // per thread: first grain of its range (drift and forces)
+  std::vector<std::uint8_t> late_;   // per grain: 1 if another thread's pairs react on it
   Cells cells_;
   // The mean-flow frame of the rebuild test: velocity (x, y) per cell layer at the last build, its
   // largest jump between adjacent layers, the step of the last build.
