@@ -227,22 +227,29 @@ int bench_fn(Context& ctx) {
   struct Row {
     int cores;
     Timing ours, lmp;
+    std::vector<double> ours_rounds, lmp_rounds;  // rate of every round (a shared machine wanders)
   };
   std::vector<Row> rows;
   // Best of `repeat` interleaved rounds (the least disturbed run of each code and core count).
   for (int cores : {1, 2})
-    if (cores <= ncores) rows.push_back({cores, {}, {}});
+    if (cores <= ncores) rows.push_back({cores, {}, {}, {}, {}});
   double ceiling = 0;
+  std::vector<double> ceiling_rounds;
   for (int rep = 0; rep < repeat; ++rep) {
     for (Row& r : rows) {
       const Timing o = time_ours(c, st, r.cores, c.bench_steps);
+      r.ours_rounds.push_back(o.rate);
       if (o.rate > r.ours.rate) r.ours = o;
       if (lmp) {
         const Timing l = time_lammps(c.lammps, dir, r.cores);
+        if (l.ok) r.lmp_rounds.push_back(l.rate);
         if (l.ok && l.rate > r.lmp.rate) r.lmp = l;
       }
     }
-    if (rows.size() == 2) ceiling = std::max(ceiling, two_copies(c, st, c.bench_steps));
+    if (rows.size() == 2) {
+      ceiling_rounds.push_back(two_copies(c, st, c.bench_steps));
+      ceiling = std::max(ceiling, ceiling_rounds.back());
+    }
   }
   std::printf("%-6s %-8s %10s %14s %16s %9s %10s %14s\n", "cores", "code", "wall [s]", "p-steps/s",
               "p-steps/s/core", "builds", "KE_flow", "ours/LAMMPS");
@@ -261,6 +268,31 @@ int bench_fn(Context& ctx) {
     if (rows[0].lmp.ok && rows[1].lmp.ok) std::printf(", LAMMPS %.2f", rows[1].lmp.rate / rows[0].lmp.rate);
     std::printf("; machine ceiling %.2f (two independent 1-thread copies side by side: %.4g p-steps/s in all)\n",
                 ceiling / rows[0].ours.rate, ceiling);
+  }
+  // every round, and each round's own 1 -> 2 core speed-up (the two runs minutes apart at most)
+  auto rounds = [](const char* what, const std::vector<double>& v) {
+    std::printf("  %-22s", what);
+    for (double x : v) std::printf(" %10.4g", x);
+    std::printf("\n");
+  };
+  std::printf("\nevery round [p-steps/s]:\n");
+  for (const Row& r : rows) {
+    rounds((std::string("stripes, ") + std::to_string(r.cores) + " core" + (r.cores > 1 ? "s" : "")).c_str(),
+           r.ours_rounds);
+    if (!r.lmp_rounds.empty())
+      rounds((std::string("LAMMPS, ") + std::to_string(r.cores) + " core" + (r.cores > 1 ? "s" : "")).c_str(),
+             r.lmp_rounds);
+  }
+  if (rows.size() == 2) {
+    rounds("two 1-thread copies", ceiling_rounds);
+    std::vector<double> su;
+    for (std::size_t k = 0; k < rows[1].ours_rounds.size(); ++k) su.push_back(rows[1].ours_rounds[k] / rows[0].ours_rounds[k]);
+    rounds("stripes speed-up", su);
+    if (rows[0].lmp_rounds.size() == rows[1].lmp_rounds.size() && !rows[0].lmp_rounds.empty()) {
+      su.clear();
+      for (std::size_t k = 0; k < rows[1].lmp_rounds.size(); ++k) su.push_back(rows[1].lmp_rounds[k] / rows[0].lmp_rounds[k]);
+      rounds("LAMMPS speed-up", su);
+    }
   }
   std::printf("(KE_flow: translational kinetic energy of the flowing grains after the run, both codes: the same "
               "physics diverges only chaotically)\n");
