@@ -1,11 +1,12 @@
 // Forces and the contact law.
 //
 // Thread t owns the grains [i0, i1) (split_: a contiguous range of the cell-sorted arrays with
-// equal estimated work) and evaluates their pairs once (half list, Newton's third law). A reaction on a grain it
-// owns is added at once; a reaction on another thread's grain goes to a small buffer, which the
-// owner adds after a barrier, buffers taken in thread order. No atomics: the summation order is a
-// function of the thread count only, so a run is bitwise reproducible for a given thread count
-// (and with one thread is exactly the serial algorithm).
+// equal estimated work) and evaluates their pairs once (half list, Newton's third law). A reaction
+// on a grain it owns is added at once; a reaction on another thread's grain goes to a small buffer,
+// which the owner adds after a barrier, buffers taken in thread order. The grains no other thread
+// reacts on (late_ == 0) are kicked and drifted before the barrier, the others after it. No
+// atomics: the summation order is a function of the thread count only, so a run is bitwise
+// reproducible for a given thread count (and with one thread is exactly the serial algorithm).
 //
 // The pairs in contact are gathered into batches (structure of arrays) and the contact law runs
 // over a batch as one branch-free loop that the compiler vectorises; it is compiled for AVX-512,
