@@ -251,15 +251,15 @@ int bench_fn(Context& ctx) {
       ceiling = std::max(ceiling, ceiling_rounds.back());
     }
   }
-  std::printf("%-6s %-8s %10s %14s %16s %9s %10s %14s\n", "cores", "code", "wall [s]", "p-steps/s",
+  std::printf("%-6s %-8s %10s %14s %16s %9s %14s %14s\n", "cores", "code", "wall [s]", "p-steps/s",
               "p-steps/s/core", "builds", "KE_flow", "ours/LAMMPS");
   for (const Row& r : rows) {
-    std::printf("%-6d %-8s %10.3f %14.4g %16.4g %9ld %10.5g %14s\n", r.cores, "stripes", r.ours.seconds, r.ours.rate,
+    std::printf("%-6d %-8s %10.3f %14.4g %16.4g %9ld %14.10g %14s\n", r.cores, "stripes", r.ours.seconds, r.ours.rate,
                 r.ours.rate / r.cores, r.ours.rebuilds, r.ours.ke, "");
     if (r.lmp.ok) {
       char ratio[32];
       std::snprintf(ratio, sizeof ratio, "%.2f", r.ours.rate / r.lmp.rate);
-      std::printf("%-6d %-8s %10.3f %14.4g %16.4g %9ld %10.5g %14s\n", r.cores, "LAMMPS", r.lmp.seconds, r.lmp.rate,
+      std::printf("%-6d %-8s %10.3f %14.4g %16.4g %9ld %14.10g %14s\n", r.cores, "LAMMPS", r.lmp.seconds, r.lmp.rate,
                   r.lmp.rate / r.cores, r.lmp.rebuilds, r.lmp.ke, ratio);
     }
   }

@@ -267,7 +267,12 @@ bool have_avx512() {
 }  // namespace
 
 void System::forces(bool kick, bool drift_after) {
-  Law law{d_.kn, d_.kt, d_.mu, d_.gamma_n, d_.gamma_t, d_.dt, kRadius, d_.kt > 0 ? d_.gamma_t / d_.kt : 0.0};
+  // Without a kick these are the forces of the present state (setup): the springs are not advanced
+  // (no ds = v_t dt, nothing stored), as LAMMPS's setup does; advancing them here would count the
+  // first step's increment twice for every contact present at the start.
+  const bool advance = kick;
+  Law law{d_.kn, d_.kt, d_.mu, d_.gamma_n, d_.gamma_t, advance ? d_.dt : 0.0, kRadius,
+          d_.kt > 0 ? d_.gamma_t / d_.kt : 0.0};
   const double kn = d_.kn, mu = d_.mu, gn = d_.gamma_n;
   const double lx = box_.lx, ly = box_.ly, hx = 0.5 * lx, hy = 0.5 * ly;
   const double m = kMass, mpp = 0.5 * kMass, R = kRadius;
@@ -312,8 +317,7 @@ void System::forces(bool kick, bool drift_after) {
       contact_law(b, law);
       for (int q = 0; q < b.n; ++q) {
         const std::int32_t k = b.k[q], i = b.i[q], j = b.j[q];
-        SH[k] = {b.sx[q], b.sy[q], b.sz[q]};
-        TO[k] = 1;
+        if (advance) SH[k] = {b.sx[q], b.sy[q], b.sz[q]}, TO[k] = 1;
         const V3 fp{b.fx[q], b.fy[q], b.fz[q]}, tp{b.tx[q], b.ty[q], b.tz[q]};
         if (keep) PF[k] = fp;
         maxov = std::max(maxov, b.ov[q]);

@@ -61,7 +61,7 @@ std::string lammps_deck(const System& s, const LammpsDeck& d) {
     << "fix int flow nve/sphere\n"
     << "fix grav flow gravity 1.0 vector " << std::sin(th) << " 0 " << -std::cos(th) << "\n"
     << "compute ke flow ke\n"
-    << "thermo_style custom step atoms c_ke\nthermo " << d.thermo << "\nthermo_modify norm no lost error\n"
+    << "thermo_style custom step atoms c_ke\nthermo " << d.thermo << "\nthermo_modify norm no lost error format float %.15g\n"
     << "run " << d.steps << "\n";
   return o.str();
 }

@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -192,6 +194,39 @@ TEST(DemRun, VectorAndScalarPairScansGiveTheSameBits) {
   ::unsetenv("STRIPES_DEM_NO_AVX512");
   ASSERT_EQ(rc, 0) << slurp(workdir() / "scalar.log");
   expect_same_final(a, b);
+}
+
+// The peer code as the reference: from the same developed start (written by `bench dem` as a LAMMPS
+// data file), LAMMPS's gran/hooke/history and our DEM agree on the kinetic energy of the flowing
+// grains to 10 digits after 300 steps, on 1 and 2 cores (measured: all 10 printed digits; chaos
+// separates them only later, 6e-9 after 1000 steps). Skipped where LAMMPS (`lmp`) is not installed.
+TEST(DemRun, AgreesWithLammpsFromTheSameStart) {
+  const fs::path dir = workdir() / "bench";
+  const std::string log = "bench.log";
+  ASSERT_EQ(run({"bench", "dem", kCase, "-dem_bench_develop", "2", "-dem_bench_steps", "300", "-dem_bench_repeat", "1",
+                 "-dem_bench_dir", dir.string(), "-dem_base_file", (workdir() / "bench_base.h5").string()},
+                log),
+            0)
+      << slurp(workdir() / log);
+  const std::string out = slurp(workdir() / log);
+  if (out.find("LAMMPS (lmp) or mpirun not found") != std::string::npos) GTEST_SKIP() << "no LAMMPS here";
+  // rows: cores code wall rate rate/core builds KE_flow [ratio]
+  std::map<std::string, double> ke;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    int cores = 0;
+    std::string code;
+    double wall, rate, per_core, e;
+    long builds;
+    if (l >> cores >> code >> wall >> rate >> per_core >> builds >> e && (code == "stripes" || code == "LAMMPS"))
+      ke[code + std::to_string(cores)] = e;
+  }
+  ASSERT_EQ(ke.size(), 4u) << out;
+  std::printf("KE_flow after 300 steps: stripes %.10g / %.10g, LAMMPS %.10g / %.10g (1 / 2 cores)\n", ke["stripes1"],
+              ke["stripes2"], ke["LAMMPS1"], ke["LAMMPS2"]);
+  for (const char* k : {"stripes2", "LAMMPS1", "LAMMPS2"}) EXPECT_NEAR(ke[k], ke["stripes1"], 1e-8 * ke["stripes1"]) << k;
 }
 
 TEST(DemRun, ExplosionStopsWithAMessage) {
