@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "problem.hpp"
+#include "stripes/io/error.hpp"
 #include "stripes/io/options.hpp"
 #include "sweep.hpp"
 
@@ -59,7 +60,10 @@ int run(Context& ctx) {
       break;
     }
   }
-  if (!at) throw io::NoSolution("no degree below the reference degree reaches the accuracy " + std::to_string(target));
+  if (!at)
+    throw io::NoSolution("no column degree below the reference degree " + std::to_string(nref) +
+                         " reaches the relative accuracy " + io::format_number(target, 3) +
+                         " at every checked wavenumber (raise -bench_reference_degree or -bench_accuracy)");
   model::Tangent t(*at->model, at->base.q);
 
   struct Row {

@@ -193,3 +193,20 @@ TEST(Cli, DispersionRunsOnTheNewtonianFilm) {
   EXPECT_EQ(fr, 0.0);
   EXPECT_EQ(conv, 1.0);
 }
+
+TEST(Cli, BenchDispersionPrintsItsTable) {
+  // The timing table of issue 3 (timings themselves are not asserted): three solvers on the same
+  // sweep at the degree the command picked, each with its error against the reference degree.
+  const Out o = run("bench dispersion " + jop + " -flow_model I -bench_k_num 10");
+  ASSERT_EQ(o.rc, 0) << o.text;
+  const std::regex row(R"((SLEPc shift-invert, dense LU|SLEPc shift-invert, MUMPS|dense QZ \(LAPACK\))\s+([0-9.eE+-]+)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+))");
+  int rows = 0;
+  for (std::sregex_iterator it(o.text.begin(), o.text.end(), row), end; it != end; ++it, ++rows) {
+    const double err = std::stod((*it)[4]);
+    // QZ at the chosen degree is within the 1e-8 it was chosen for (every k is checked with 10
+    // points); SLEPc adds its own convergence tolerance on top
+    EXPECT_LT(err, (*it)[1] == "dense QZ (LAPACK)" ? 1e-8 : 1e-6) << (*it)[0];
+  }
+  EXPECT_EQ(rows, 3) << o.text;
+  EXPECT_NE(o.text.find("speed-up over dense QZ"), std::string::npos) << o.text;
+}

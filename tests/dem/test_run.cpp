@@ -209,7 +209,7 @@ TEST(DemRun, AgreesWithLammpsFromTheSameStart) {
             0)
       << slurp(workdir() / log);
   const std::string out = slurp(workdir() / log);
-  if (out.find("LAMMPS (lmp) or mpirun not found") != std::string::npos) GTEST_SKIP() << "no LAMMPS here";
+  const bool have_lammps = out.find(") or mpirun not found") == std::string::npos;
   // rows: cores code wall rate rate/core builds KE_flow [ratio]
   std::map<std::string, double> ke;
   std::istringstream in(out);
@@ -223,10 +223,14 @@ TEST(DemRun, AgreesWithLammpsFromTheSameStart) {
     if (l >> cores >> code >> wall >> rate >> per_core >> builds >> e && (code == "stripes" || code == "LAMMPS"))
       ke[code + std::to_string(cores)] = e;
   }
+  // our side of the table always (150 grains run serially: 1 and 2 cores give the same bits)
+  ASSERT_TRUE(ke.count("stripes1") && ke.count("stripes2")) << out;
+  EXPECT_EQ(ke["stripes2"], ke["stripes1"]);
+  if (!have_lammps) GTEST_SKIP() << "no LAMMPS here: our rows checked, the comparison skipped";
   ASSERT_EQ(ke.size(), 4u) << out;
   std::printf("KE_flow after 300 steps: stripes %.10g / %.10g, LAMMPS %.10g / %.10g (1 / 2 cores)\n", ke["stripes1"],
               ke["stripes2"], ke["LAMMPS1"], ke["LAMMPS2"]);
-  for (const char* k : {"stripes2", "LAMMPS1", "LAMMPS2"}) EXPECT_NEAR(ke[k], ke["stripes1"], 1e-8 * ke["stripes1"]) << k;
+  for (const char* k : {"LAMMPS1", "LAMMPS2"}) EXPECT_NEAR(ke[k], ke["stripes1"], 1e-8 * ke["stripes1"]) << k;
 }
 
 TEST(DemRun, ExplosionStopsWithAMessage) {
