@@ -1,5 +1,5 @@
-// Neighbour list: a Verlet half list with skin on linked cells of side >= d + skin, rebuilt when a
-// grain has moved skin/2 since the last build.
+// Neighbour list: a Verlet half list with skin on linked cells of side >= d + skin, rebuilt when it
+// may miss a contact (System::list_valid: two sufficient tests, derived in docs/dem.md).
 //
 // At every build the arrays are sorted by cell (z-major, then y, then x; a stable counting sort).
 // A cell's grains are then contiguous, the three x-adjacent cells of a row are one contiguous
@@ -141,7 +141,10 @@ void System::set_stream() {
 
 double detail::max_jump(const std::vector<V3>& u) {
   double j = 0;
-  for (std::size_t b = 0; b + 1 < u.size(); ++b) j = std::max(j, std::hypot(u[b + 1].x - u[b].x, u[b + 1].y - u[b].y));
+  for (std::size_t b = 0; b + 1 < u.size(); ++b) {
+    const double dx = u[b + 1].x - u[b].x, dy = u[b + 1].y - u[b].y;
+    j = std::max(j, std::sqrt(dx * dx + dy * dy));  // IEEE operations only: the same bits with any libm
+  }
   return j;
 }
 
