@@ -234,15 +234,16 @@ RunResult run_loop(System& s, const RunConfig& cfg, Series& series, const std::v
     return next;
   };
   while (s.step_count() < cfg.end_step) {
-    s.run(next_due(s.step_count()) - s.step_count());
+    const long k0 = s.step_count();
+    s.run(next_due(k0) - k0);
     const long k = s.step_count();
-    // explosion detection: the largest overlap of every step (computed anyway), a full scan after
-    // every chunk (at most 10 steps)
+    // explosion detection: the largest overlap of every step (computed anyway), a full scan every
+    // 10 steps (chunks end on multiples of 10)
     if (s.peak_overlap() > cfg.overlap_fail || !std::isfinite(s.peak_overlap())) {
       const std::string what = s.check_health(cfg.overlap_fail, cfg.z_base - 2.0);
       char buf[160];
-      std::snprintf(buf, sizeof buf, "overlap %.4f d exceeded %.4f d in the 10 steps before step %ld", s.peak_overlap(),
-                    cfg.overlap_fail, k);
+      std::snprintf(buf, sizeof buf, "overlap %.4f d exceeded %.4f d between steps %ld and %ld", s.peak_overlap(),
+                    cfg.overlap_fail, k0, k);
       return {RunResult::End::explosion, what.empty() ? std::string(buf) : what, k};
     }
     if (s.peak_overlap() > warned) {
@@ -250,7 +251,7 @@ RunResult run_loop(System& s, const RunConfig& cfg, Series& series, const std::v
                    s.peak_overlap(), cfg.overlap_warn, s.time());
       warned = std::max(warned * 1.5, s.peak_overlap());
     }
-    {
+    if (k % 10 == 0) {
       const std::string what = s.check_health(cfg.overlap_fail, cfg.z_base - 2.0);
       if (!what.empty()) return {RunResult::End::explosion, what, k};
     }
