@@ -39,6 +39,28 @@ TagPair key(const System& s, std::size_t i, std::size_t j) {
   return {std::min(s.tag()[i], s.tag()[j]), std::max(s.tag()[i], s.tag()[j])};
 }
 
+// Largest differences between two runs of the same grains (matched by tag; positions across the
+// periodic images), and the largest speed of the first.
+struct Gap {
+  double dx = 0, dv = 0, vmax = 0;
+};
+Gap gap(const System& a, const System& b) {
+  std::map<std::int64_t, std::size_t> where;
+  for (std::size_t i = 0; i < b.size(); ++i) where[b.tag()[i]] = i;
+  auto norm = [](V3 u) { return std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z); };
+  Gap g;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::size_t k = where.at(a.tag()[i]);
+    V3 d{a.x()[i].x - b.x()[k].x, a.x()[i].y - b.x()[k].y, a.x()[i].z - b.x()[k].z};
+    d.x -= a.box().lx * std::round(d.x / a.box().lx);
+    d.y -= a.box().ly * std::round(d.y / a.box().ly);
+    g.dx = std::max(g.dx, norm(d));
+    g.dv = std::max(g.dv, norm({a.v()[i].x - b.v()[k].x, a.v()[i].y - b.v()[k].y, a.v()[i].z - b.v()[k].z}));
+    g.vmax = std::max(g.vmax, norm(a.v()[i]));
+  }
+  return g;
+}
+
 }  // namespace
 
 // Right after a build the list is exactly the set of pairs closer than d + skin (less base-base
@@ -87,22 +109,10 @@ TEST(DemNeighbour, TrajectoryDoesNotDependOnTheSkin) {
   std::printf("rebuilds: skin 0.15: %ld, skin 0.6: %ld\n", a.rebuilds(), b.rebuilds());
   EXPECT_GE(a.rebuilds(), 8);
   EXPECT_LE(b.rebuilds(), a.rebuilds() / 2);
-  std::map<std::int64_t, std::size_t> where;
-  for (std::size_t i = 0; i < b.size(); ++i) where[b.tag()[i]] = i;
-  double dx = 0, dv = 0, vmax = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const std::size_t k = where.at(a.tag()[i]);
-    V3 d{a.x()[i].x - b.x()[k].x, a.x()[i].y - b.x()[k].y, a.x()[i].z - b.x()[k].z};
-    d.x -= a.box().lx * std::round(d.x / a.box().lx);
-    d.y -= a.box().ly * std::round(d.y / a.box().ly);
-    dx = std::max(dx, std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
-    const V3 u{a.v()[i].x - b.v()[k].x, a.v()[i].y - b.v()[k].y, a.v()[i].z - b.v()[k].z};
-    dv = std::max(dv, std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z));
-    vmax = std::max(vmax, std::sqrt(a.v()[i].x * a.v()[i].x + a.v()[i].y * a.v()[i].y + a.v()[i].z * a.v()[i].z));
-  }
-  std::printf("max |x_a - x_b| = %.3e d, max |v_a - v_b| = %.3e (max |v| = %.3g)\n", dx, dv, vmax);
-  EXPECT_LT(dx, 1e-9);
-  EXPECT_LT(dv, 1e-7 * vmax);
+  const Gap g = gap(a, b);
+  std::printf("max |x_a - x_b| = %.3e d, max |v_a - v_b| = %.3e (max |v| = %.3g)\n", g.dx, g.dv, g.vmax);
+  EXPECT_LT(g.dx, 1e-9);
+  EXPECT_LT(g.dv, 1e-7 * g.vmax);
 }
 
 namespace {
@@ -154,16 +164,9 @@ TEST(DemNeighbour, TrajectoryDoesNotDependOnTheRebuildTest) {
   System a = sheared(true), b = sheared(false);
   a.run(800);
   b.run(800);
-  std::map<std::int64_t, std::size_t> where;
-  for (std::size_t i = 0; i < b.size(); ++i) where[b.tag()[i]] = i;
-  double dv = 0, vmax = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const std::size_t k = where.at(a.tag()[i]);
-    const V3 u{a.v()[i].x - b.v()[k].x, a.v()[i].y - b.v()[k].y, a.v()[i].z - b.v()[k].z};
-    dv = std::max(dv, std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z));
-    vmax = std::max(vmax, std::sqrt(a.v()[i].x * a.v()[i].x + a.v()[i].y * a.v()[i].y + a.v()[i].z * a.v()[i].z));
-  }
-  std::printf("rebuilds %ld vs %ld, max |v_a - v_b| = %.3e (max |v| = %.3g)\n", a.rebuilds(), b.rebuilds(), dv, vmax);
+  const Gap g = gap(a, b);
+  std::printf("rebuilds %ld vs %ld, max |v_a - v_b| = %.3e (max |v| = %.3g)\n", a.rebuilds(), b.rebuilds(), g.dv,
+              g.vmax);
   EXPECT_NE(a.rebuilds(), b.rebuilds());
-  EXPECT_LT(dv, 1e-7 * vmax);  // the bound of the skin test above: round-off grown by the chaos
+  EXPECT_LT(g.dv, 1e-7 * g.vmax);  // the bound of the skin test above: round-off grown by the chaos
 }

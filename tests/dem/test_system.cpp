@@ -21,6 +21,28 @@ bool same_bits(const std::vector<V3>& a, const std::vector<V3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(V3)) == 0;
 }
 
+// Grains dropped on a jittered lattice (from z = 0.6, spacing 1.1, jitter 0.04) onto a flat frozen
+// layer of a square periodic box tilted by theta, velocities uniform in +-vrand; set up.
+System dropped(double box, double theta, std::uint64_t seed, std::size_t n, double vrand) {
+  ContactParams cp;
+  System s(cp, Box{box, box});
+  s.set_theta(theta);
+  add_flat_frozen_layer(s, 0.0);
+  Rng rng(seed);
+  add_lattice(s, n, 0.6, 1.1, 0.04, vrand, rng);
+  s.setup();
+  return s;
+}
+
+// The whole dynamic state, bit for bit.
+void expect_same_bits(const System& a, const System& b) {
+  EXPECT_TRUE(same_bits(a.x(), b.x()));
+  EXPECT_TRUE(same_bits(a.v(), b.v()));
+  EXPECT_TRUE(same_bits(a.w(), b.w()));
+  EXPECT_TRUE(same_bits(a.f(), b.f()));
+  EXPECT_TRUE(same_bits(a.shear(), b.shear()));
+}
+
 }  // namespace
 
 // e = 1, mu_p = 0: a bouncing granular gas (90 grains, speeds ~2) on a frozen layer under vertical
@@ -116,13 +138,7 @@ TEST(DemSystem, SettledPileBasalForceEqualsWeight) {
 TEST(DemSystem, SameBitsForAGivenThreadCount) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    ContactParams cp;
-    System s(cp, Box{12, 12});
-    s.set_theta(30.0);
-    add_flat_frozen_layer(s, 0.0);
-    Rng rng(5);
-    add_lattice(s, 900, 0.6, 1.1, 0.04, 0.5, rng);
-    s.setup();
+    System s = dropped(12, 30.0, 5, 900, 0.5);
     s.run(600);
     return s.state();
   };
@@ -147,18 +163,12 @@ TEST(DemSystem, SameBitsForAGivenThreadCount) {
 TEST(DemSystem, OneAndTwoThreadsGiveTheSameForces) {
   const int nt = omp_get_max_threads();
   omp_set_num_threads(1);
-  ContactParams cp;
-  System s(cp, Box{12, 12});
-  s.set_theta(30.0);
-  add_flat_frozen_layer(s, 0.0);
-  Rng rng(5);
-  add_lattice(s, 900, 0.6, 1.1, 0.04, 0.5, rng);
-  s.setup();
+  System s = dropped(12, 30.0, 5, 900, 0.5);
   s.run(3000);  // the grains have landed: a dense, sliding pile
   const System::State st = s.state();
   auto one_step = [&](int threads) {
     omp_set_num_threads(threads);
-    System t(cp, Box{12, 12});
+    System t(s.contact(), s.box());
     t.set_theta(30.0);
     t.restore(st);
     t.step();
@@ -184,40 +194,18 @@ TEST(DemSystem, OneAndTwoThreadsGiveTheSameForces) {
 TEST(DemSystem, FusedRunEqualsSingleSteps) {
   const int nt = omp_get_max_threads();
   omp_set_num_threads(2);
-  auto make = [] {
-    ContactParams cp;
-    System s(cp, Box{12, 12});
-    s.set_theta(30.0);
-    add_flat_frozen_layer(s, 0.0);
-    Rng rng(5);
-    add_lattice(s, 900, 0.6, 1.1, 0.04, 0.5, rng);
-    s.setup();
-    return s;
-  };
-  System a = make(), b = make();
+  System a = dropped(12, 30.0, 5, 900, 0.5), b = dropped(12, 30.0, 5, 900, 0.5);
   a.run(700);
   for (int k = 0; k < 700; ++k) b.step();
   omp_set_num_threads(nt);
   EXPECT_GT(a.rebuilds(), 5);
   EXPECT_EQ(a.rebuilds(), b.rebuilds());
-  EXPECT_TRUE(same_bits(a.x(), b.x()));
-  EXPECT_TRUE(same_bits(a.v(), b.v()));
-  EXPECT_TRUE(same_bits(a.w(), b.w()));
-  EXPECT_TRUE(same_bits(a.f(), b.f()));
-  EXPECT_TRUE(same_bits(a.shear(), b.shear()));
+  expect_same_bits(a, b);
 }
 
 TEST(DemSystem, RestoreContinuesBitForBit) {
   ContactParams cp;
-  auto make = [&] {
-    System s(cp, Box{6, 6});
-    s.set_theta(28.0);
-    add_flat_frozen_layer(s, 0.0);
-    Rng rng(9);
-    add_lattice(s, 200, 0.6, 1.1, 0.04, 0.5, rng);
-    s.setup();
-    return s;
-  };
+  auto make = [] { return dropped(6, 28.0, 9, 200, 0.5); };
   System a = make();
   a.run(1500);
   a.run(1501);  // straight through 3001 steps
@@ -229,11 +217,7 @@ TEST(DemSystem, RestoreContinuesBitForBit) {
   c.restore(st);
   c.run(1501);
   EXPECT_EQ(c.step_count(), a.step_count());
-  EXPECT_TRUE(same_bits(a.x(), c.x()));
-  EXPECT_TRUE(same_bits(a.v(), c.v()));
-  EXPECT_TRUE(same_bits(a.w(), c.w()));
-  EXPECT_TRUE(same_bits(a.f(), c.f()));
-  EXPECT_TRUE(same_bits(a.shear(), c.shear()));
+  expect_same_bits(a, c);
   EXPECT_EQ(a.tag(), c.tag());
 }
 
@@ -264,15 +248,7 @@ class Counter : public stripes::dem::Observer {
 
 TEST(DemSystem, ObserverSumsSurviveACheckpoint) {
   ContactParams cp;
-  auto make = [&] {
-    System s(cp, Box{6, 6});
-    s.set_theta(25.0);
-    add_flat_frozen_layer(s, 0.0);
-    Rng rng(2);
-    add_lattice(s, 150, 0.6, 1.1, 0.04, 0.3, rng);
-    s.setup();
-    return s;
-  };
+  auto make = [] { return dropped(6, 25.0, 2, 150, 0.3); };
   stripes::dem::RunConfig cfg;
   cfg.series_every = 50;
   cfg.progress_seconds = 0;
