@@ -1,5 +1,5 @@
 // stripes bench dispersion <case>: SLEPc shift-and-invert against dense QZ on the same k-sweep,
-// timed side by side in one run, at the lowest degree whose leading eigenvalue is converged to
+// timed side by side in one run, at the lowest degree whose rightmost finite eigenvalue is converged to
 // 1e-8 (relative, against a reference degree). A benchmark: it prints, it asserts nothing.
 #include <chrono>
 #include <cstdio>
@@ -15,14 +15,14 @@ namespace {
 
 using clk = std::chrono::steady_clock;
 
-double leading_re(const model::Tangent& t, double k, stability::Solver solver, stability::SlepcSettings st,
-                  bool sparse = false) {
+// The rightmost finite eigenvalue each solver returns (the verdicts' own definition, spectrum.hpp;
+// no classification: the rows time solvers, not verdicts).
+double rightmost_re(const model::Tangent& t, double k, stability::Solver solver, stability::SlepcSettings st,
+                    double infinite_factor, bool sparse = false) {
   st.sparse_lu = sparse;
   const auto op = stability::operators(t, 0.0, k);
   const auto ev = solver == stability::Solver::qz ? stability::solve_dense_qz(op, false) : stability::solve_slepc(op, st);
-  double best = -1e300;
-  for (const auto& e : ev) best = std::max(best, e.sigma.real());
-  return best;
+  return stability::finite_part(ev, static_cast<int>(op.A.rows()), stability::infinite_bound(op, infinite_factor)).rightmost_re();
 }
 
 int run(Context& ctx) {
@@ -36,14 +36,14 @@ int run(Context& ctx) {
   ctx.check_options(true);
   if (ctx.help) return 0;
   const double kmin = s.k.front(), kmax = s.k.back();
-  std::vector<double> k(num);
-  for (PetscInt i = 0; i < num; ++i) k[i] = kmin * std::pow(kmax / kmin, static_cast<double>(i) / (num - 1));
+  const std::vector<double> k = spaced_grid(kmin, kmax, static_cast<int>(num), true);
+  const double inf = s.spectral.settings.classify.infinite_factor;
 
   stability::SlepcSettings st = s.slepc;
   Solved ref = solve_at_degree(p, static_cast<int>(nref));
   model::Tangent tref(*ref.model, ref.base.q);
   std::vector<double> sref(num);
-  for (PetscInt i = 0; i < num; ++i) sref[i] = leading_re(tref, k[i], stability::Solver::qz, st);
+  for (PetscInt i = 0; i < num; ++i) sref[i] = rightmost_re(tref, k[i], stability::Solver::qz, st, inf);
 
   // Lowest degree converged to `target` over the whole sweep.
   int degree = 0;
@@ -53,7 +53,7 @@ int run(Context& ctx) {
     model::Tangent t(*cand->model, cand->base.q);
     double err = 0;
     for (PetscInt i = 0; i < num; i += std::max<PetscInt>(1, num / 10))
-      err = std::max(err, std::abs(leading_re(t, k[i], stability::Solver::qz, st) - sref[i]) / std::max(std::abs(sref[i]), 1e-3));
+      err = std::max(err, std::abs(rightmost_re(t, k[i], stability::Solver::qz, st, inf) - sref[i]) / std::max(std::abs(sref[i]), 1e-3));
     if (err < target) {
       degree = n;
       at = std::move(cand);
@@ -77,7 +77,7 @@ int run(Context& ctx) {
   for (auto& r : rows) {
     const auto t0 = clk::now();
     std::vector<double> got(num);
-    for (PetscInt i = 0; i < num; ++i) got[i] = leading_re(t, k[i], r.solver, st, r.sparse);
+    for (PetscInt i = 0; i < num; ++i) got[i] = rightmost_re(t, k[i], r.solver, st, inf, r.sparse);
     r.seconds = std::chrono::duration<double>(clk::now() - t0).count();
     for (PetscInt i = 0; i < num; ++i)
       r.err = std::max(r.err, std::abs(got[i] - sref[i]) / std::max(std::abs(sref[i]), 1e-3));

@@ -97,19 +97,7 @@ void write_output(const std::string& path, const dem::System& s, const dem::Seri
                   double z_base, const cg::DemObserver* cgo) {
   io::H5File f(path, io::H5File::Mode::create);
   io::write_provenance(f, {ctx.command, ctx.case_file});
-  std::vector<double> t, ke, ux, h, phi, ov, uy, uz;
-  for (const auto& r : series.rows)
-    t.push_back(r.t), ke.push_back(r.ke), ux.push_back(r.ux), uy.push_back(r.uy), uz.push_back(r.uz),
-        h.push_back(r.height), phi.push_back(r.phi), ov.push_back(r.max_overlap);
-  f.group("/series");
-  f.write("/series/t", t, "sqrt(d/g)", "simulated time");
-  f.write("/series/kinetic_energy", ke, "m g d", "kinetic energy per flowing grain (translation + rotation)");
-  f.write("/series/ux", ux, "sqrt(g d)", "mean downslope velocity of the flowing grains");
-  f.write("/series/uy", uy, "sqrt(g d)", "mean cross-slope velocity");
-  f.write("/series/uz", uz, "sqrt(g d)", "mean velocity normal to the base");
-  f.write("/series/flow_height", h, "d", "2 (z_cm - z_base): flow height of a uniform layer");
-  f.write("/series/packing_fraction", phi, "1", "N (pi/6) / (Lx Ly h)");
-  f.write("/series/max_overlap", ov, "d", "largest overlap at the sampled step");
+  dem::write_series(f, series);
   std::vector<double> x, v, w;
   for (std::size_t i = 0; i < s.size(); ++i) {
     x.insert(x.end(), {s.x()[i].x, s.x()[i].y, s.x()[i].z});

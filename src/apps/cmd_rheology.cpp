@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "sweep.hpp"
 #include "wellposedness.hpp"
 #include "stripes/io/csv.hpp"
 #include "stripes/io/h5.hpp"
@@ -15,12 +16,7 @@ namespace stripes::apps {
 namespace {
 
 int run(Context& ctx) {
-  model::Kind kind;
-  {
-    io::Options o(ctx.comm, "flow_", "Flow model (selects the well-posedness criterion)");
-    kind = model::parse_kind(o.choice("-model", "constitutive model N, I or C", {"N", "I", "C"}, "C"));
-    o.end();
-  }
+  const model::Kind kind = model::read_kind(ctx.comm);
   if (kind == model::Kind::newtonian)
     throw io::InputError("option -flow_model: value 'N' has no friction law mu(I); expected I or C for `stripes rheology`");
   const model::Rheology r = model::read_rheology(ctx.comm, kind, true);
@@ -49,10 +45,9 @@ int run(Context& ctx) {
   const auto wh = comp ? rheology::wellposed_windows(heyman, search) : std::vector<rheology::Interval>{};
   const auto turn = rheology::turnovers(mu);
 
-  std::vector<double> I(num), m(num), dm(num), nu(num), ph(num), mb(num), mh(num);
+  const std::vector<double> I = spaced_grid(Imin, Imax, static_cast<int>(num), spacing == "log");
+  std::vector<double> m(num), dm(num), nu(num), ph(num), mb(num), mh(num);
   for (PetscInt i = 0; i < num; ++i) {
-    const double t = static_cast<double>(i) / (num - 1);
-    I[i] = spacing == "log" ? Imin * std::pow(Imax / Imin, t) : Imin + (Imax - Imin) * t;
     m[i] = mu.mu(I[i]);
     dm[i] = mu.dmu(I[i]);
     nu[i] = rheology::nu(mu, I[i]);

@@ -71,17 +71,13 @@ int run(Context& ctx) {
   if (ctx.help) return 0;
   make_ladder(p, s);
   stability::Dispersion d(*s.ladder, s.settings);
-  const stability::Point pt = d.at(kx, ky);
+  std::vector<stability::Spectrum> levels;
+  const stability::Point pt = d.at(kx, ky, &levels);
   if (ctx.rank != 0) return 0;
 
   print_base(p);
   std::printf("\nspectrum at k_x = %g, k_y = %g [1/d]: dense QZ, every finite eigenvalue\n", kx, ky);
-  const int top = std::max(1, static_cast<int>(std::find(s.degrees.begin(), s.degrees.end(), pt.degree) - s.degrees.begin()));
-  std::vector<stability::Spectrum> levels;
-  for (int i = 1; i <= std::min(top, s.ladder->levels() - 1); ++i) {
-    levels.push_back(d.spectrum(i, kx, ky));
-    print_level(levels.back(), show);
-  }
+  for (const auto& level : levels) print_level(level, show);
   if (!levels.empty() && levels.back().band.present())
     std::printf("\ncontinuous spectrum (local compaction relaxation, advected): %.6g <= Re sigma <= %.6g\n",
                 levels.back().band.re_min, levels.back().band.re_max);

@@ -33,25 +33,6 @@ std::vector<V3> unflat(const std::vector<double>& o) {
   return a;
 }
 
-void write_series(io::H5File& f, const Series& series) {
-  const std::size_t n = series.rows.size();
-  std::vector<double> c[8];
-  for (auto& v : c) v.reserve(n);
-  for (const Sample& r : series.rows) {
-    const double row[8] = {r.t, r.ke, r.ux, r.uy, r.uz, r.height, r.phi, r.max_overlap};
-    for (int k = 0; k < 8; ++k) c[k].push_back(row[k]);
-  }
-  f.group("/series");
-  f.write("/series/t", c[0], "sqrt(d/g)", "simulated time");
-  f.write("/series/kinetic_energy", c[1], "m g d", "kinetic energy per flowing grain (translation + rotation)");
-  f.write("/series/ux", c[2], "sqrt(g d)", "mean downslope velocity of the flowing grains");
-  f.write("/series/uy", c[3], "sqrt(g d)", "mean cross-slope velocity");
-  f.write("/series/uz", c[4], "sqrt(g d)", "mean velocity normal to the base");
-  f.write("/series/flow_height", c[5], "d", "2 (z_cm - z_base): flow height of a uniform layer");
-  f.write("/series/packing_fraction", c[6], "1", "N (pi/6) / (Lx Ly h)");
-  f.write("/series/max_overlap", c[7], "d", "largest overlap at the sampled step");
-}
-
 void read_series(const io::H5File& f, Series& series) {
   series.rows.clear();
   if (!f.exists("/series/t")) return;
@@ -100,6 +81,25 @@ void check_params(const io::H5File& f, const System& s, const std::string& path)
 }
 
 }  // namespace
+
+void write_series(io::H5File& f, const Series& series) {
+  const std::size_t n = series.rows.size();
+  std::vector<double> c[8];
+  for (auto& v : c) v.reserve(n);
+  for (const Sample& r : series.rows) {
+    const double row[8] = {r.t, r.ke, r.ux, r.uy, r.uz, r.height, r.phi, r.max_overlap};
+    for (int k = 0; k < 8; ++k) c[k].push_back(row[k]);
+  }
+  f.group("/series");
+  f.write("/series/t", c[0], "sqrt(d/g)", "simulated time");
+  f.write("/series/kinetic_energy", c[1], "m g d", "kinetic energy per flowing grain (translation + rotation)");
+  f.write("/series/ux", c[2], "sqrt(g d)", "mean downslope velocity of the flowing grains");
+  f.write("/series/uy", c[3], "sqrt(g d)", "mean cross-slope velocity");
+  f.write("/series/uz", c[4], "sqrt(g d)", "mean velocity normal to the base");
+  f.write("/series/flow_height", c[5], "d", "2 (z_cm - z_base): flow height of a uniform layer");
+  f.write("/series/packing_fraction", c[6], "1", "N (pi/6) / (Lx Ly h)");
+  f.write("/series/max_overlap", c[7], "d", "largest overlap at the sampled step");
+}
 
 void install_signal_handlers() {
   std::signal(SIGINT, on_stop);

@@ -78,27 +78,38 @@ Rheology read_rheology(MPI_Comm comm, Kind kind, bool need_friction) {
   return r;
 }
 
-Physics read_physics(MPI_Comm comm) {
-  Physics ph;
-  io::Options o(comm, "flow_", "Flow: inclined layer");
+Kind read_kind(MPI_Comm comm) {
+  io::Options o(comm, "flow_", "Flow: constitutive model");
   const std::string kind = o.choice("-model", "constitutive model: N (Newtonian), I (incompressible mu(I)), C (compressible mu(I)+Phi(I))",
                                     {"N", "I", "C"}, "C");
-  ph.kind = parse_kind(kind);
-  ph.theta = o.real("-theta", "inclination angle [deg]", 25.0, io::in_open(0.0, 90.0)) * std::numbers::pi / 180.0;
-  ph.depth = o.real("-depth", "flow depth h [d]", 10.0, io::positive());
-  if (ph.kind == Kind::newtonian)
-    ph.phi_const = o.real("-phi", "volume fraction of the Newtonian film [-]", 1.0, io::in_open(0.0, 1.0 + 1e-12));
   o.end();
+  return parse_kind(kind);
+}
+
+Physics read_physics(MPI_Comm comm) {
+  Physics ph;
+  ph.kind = read_kind(comm);
+  {
+    io::Options o(comm, "flow_", "Flow: inclined layer");
+    ph.theta = o.real("-theta", "inclination angle [deg]", 25.0, io::in_open(0.0, 90.0)) * std::numbers::pi / 180.0;
+    ph.depth = o.real("-depth", "flow depth h [d]", 10.0, io::positive());
+    o.end();
+  }
   const Rheology r = read_rheology(comm, ph.kind, false);
   ph.friction = r.friction;
   ph.dilatancy = r.dilatancy;
   ph.eta = r.eta;
   ph.mu_b = r.mu_b;
-  if (ph.kind == Kind::incompressible && !ph.dilatancy) {
-    // Without a dilatancy law the incompressible density is a parameter; with one it is Φ(I_θ).
-    io::Options f(comm, "flow_", "Flow: incompressible density");
-    ph.phi_const = f.real("-phi", "volume fraction of the incompressible mu(I) layer [-]", 0.6, io::in_open(0.0, 1.0));
-    f.end();
+  // The density is a parameter of the Newtonian film and of model I without a dilatancy law; with
+  // one, model I takes Φ(I_θ) (set from the base state) and model C the field itself.
+  const bool newtonian = ph.kind == Kind::newtonian;
+  if (newtonian || (ph.kind == Kind::incompressible && !ph.dilatancy)) {
+    io::Options o(comm, "flow_", "Flow: constant density");
+    ph.phi_const = newtonian ? o.real("-phi", "volume fraction phi of the layer (models N, and I without Phi(I)) [-]", 1.0,
+                                      io::in_open(0.0, 1.0 + 1e-12))
+                             : o.real("-phi", "volume fraction phi of the layer (models N, and I without Phi(I)) [-]", 0.6,
+                                      io::in_open(0.0, 1.0));
+    o.end();
   }
   return ph;
 }

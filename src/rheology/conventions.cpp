@@ -49,9 +49,7 @@ Mat3 mu_i_stress(double mu, double p, const Mat3& D) {
 double pressure(const Mat3& sigma) { return -sigma.trace() / 3.0; }
 
 double friction(const Mat3& sigma, const Mat3& D) {
-  const double p = pressure(sigma);
-  const Mat3 tau = sigma + p * Mat3::Identity();
-  return ddot(tau, deviator(D)) / (p * gamma_dot(D));
+  return ddot(deviator(sigma), deviator(D)) / (pressure(sigma) * gamma_dot(D));
 }
 
 double prl_norm(const Mat3& A) { return std::sqrt((A * A.transpose()).trace() / 2.0); }
@@ -62,17 +60,14 @@ double prl_inertial_number(const Mat3& D, double p, double rho_bulk, double d) {
 }
 
 double prl_friction_printed(const Mat3& sigma, const Mat3& D) {
-  const double p = -sigma.trace() / 3.0;
-  const Mat3 sp = sigma + p * Mat3::Identity();
   const Mat3 Dp = deviator(D);
-  return -(sp * Dp).trace() / (p * prl_norm(Dp));
+  return -(deviator(sigma) * Dp).trace() / (pressure(sigma) * prl_norm(Dp));
 }
 
 double prl_residual(const Mat3& sigma, const Mat3& D, double mu) {
-  const double p = -sigma.trace() / 3.0;
-  const Mat3 sp = sigma + p * Mat3::Identity();
+  const double p = pressure(sigma);
   const Mat3 Dp = deviator(D);
-  return prl_norm(sp + mu * p * Dp / prl_norm(Dp)) / p;
+  return prl_norm(deviator(sigma) + mu * p * Dp / prl_norm(Dp)) / p;
 }
 
 double prl_friction(const Mat3& sigma, const Mat3& D) {

@@ -67,31 +67,26 @@ Summary summarise(const std::vector<Point>& points) {
   return s;
 }
 
-namespace {
-double max_re(const std::vector<cplx>& sigma) {
-  double r = -std::numeric_limits<double>::infinity();
-  for (const cplx e : sigma) r = std::max(r, e.real());
-  return r;
-}
-}  // namespace
-
 Dispersion::Dispersion(const Ladder& ladder, DispersionSettings s) : ladder_(ladder), s_(s) {}
 
-Spectrum Dispersion::spectrum(int i, double kx, double ky) const {
-  if (i < 1 || i >= ladder_.levels()) throw std::out_of_range("spectrum: no such ladder level");
-  const Level& fine = ladder_.level(i);
-  const Level& other = ladder_.level(i - 1);
-  const double f = s_.classify.infinite_factor;
-  Spectrum sp = classify(eigenvalues(*fine.tangent, kx, ky, f), eigenvalues(*other.tangent, kx, ky, f),
-                         continuum_band(*fine.model, fine.q0, kx), s_.classify);
+Spectrum Dispersion::classified(int i, double kx, double ky, const Finite& fine, const Finite& other) const {
+  const Level& lv = ladder_.level(i);
+  Spectrum sp = classify(fine, other, continuum_band(*lv.model, lv.q0, kx), s_.classify);
   sp.kx = kx;
   sp.ky = ky;
-  sp.degree = fine.degree;
-  sp.check_degree = other.degree;
+  sp.degree = lv.degree;
+  sp.check_degree = ladder_.degree(i - 1);
   return sp;
 }
 
-Point Dispersion::analyse(double kx, double ky) const {
+Spectrum Dispersion::spectrum(int i, double kx, double ky) const {
+  if (i < 1 || i >= ladder_.levels()) throw std::out_of_range("spectrum: no such ladder level");
+  const double f = s_.classify.infinite_factor;
+  return classified(i, kx, ky, eigenvalues(*ladder_.level(i).tangent, kx, ky, f),
+                    eigenvalues(*ladder_.level(i - 1).tangent, kx, ky, f));
+}
+
+Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) const {
   Point p;
   p.kx = kx;
   p.ky = ky;
@@ -107,17 +102,15 @@ Point Dispersion::analyse(double kx, double ky) const {
   Spectrum sp;
   std::vector<double> rightmost;
   for (int i = 1; i < L; ++i) {
-    const Level* fine = nullptr;
     try {
-      fine = &ladder_.level(i);
+      (void)ladder_.level(i);
     } catch (const std::exception&) {
       if (i == 1) throw;
       p.reason = Reason::no_level;
       break;
     }
-    sp = classify(eig_at(i), eig_at(i - 1), continuum_band(*fine->model, fine->q0, kx), s_.classify);
-    sp.degree = fine->degree;
-    sp.check_degree = ladder_.degree(i - 1);
+    sp = classified(i, kx, ky, eig_at(i), eig_at(i - 1));
+    if (levels) levels->push_back(sp);
     rightmost.push_back(sp.rightmost_re());
     const int lead = sp.leading();
     if (lead < 0 || !s_.auto_refine || sp.eig[lead].cls == Class::physical) break;
@@ -137,7 +130,7 @@ Point Dispersion::analyse(double kx, double ky) const {
 
   // Rightmost finite Re σ at ladder level i and wave vector s·(kx, ky).
   auto rightmost_at = [&](int i, double scale) {
-    return scale == 1.0 ? max_re(eig_at(i).sigma) : rightmost_finite(i, scale * kx, scale * ky);
+    return scale == 1.0 ? eig_at(i).rightmost_re() : rightmost_finite(i, scale * kx, scale * ky);
   };
   auto grows_by_factor = [&](const std::vector<double>& r) {
     bool g = r.size() >= 2 && r.back() > 0;
@@ -189,7 +182,7 @@ Point Dispersion::analyse(double kx, double ky) const {
 }
 
 double Dispersion::rightmost_finite(int level, double kx, double ky) const {
-  return max_re(eigenvalues(*ladder_.level(level).tangent, kx, ky, s_.classify.infinite_factor).sigma);
+  return eigenvalues(*ladder_.level(level).tangent, kx, ky, s_.classify.infinite_factor).rightmost_re();
 }
 
 bool Dispersion::short_wave_growth(double kx, double ky) const {
@@ -214,11 +207,13 @@ bool Dispersion::short_wave_growth(double kx, double ky) const {
   return g;
 }
 
-Point Dispersion::at(double kx, double ky) const {
+Point Dispersion::at(double kx, double ky, std::vector<Spectrum>* levels) const {
   Point p;
+  if (levels) levels->clear();
   try {
-    p = analyse(kx, ky);
+    p = analyse(kx, ky, levels);
   } catch (const std::exception&) {
+    if (levels) levels->clear();
     p = Point{};
     p.kx = kx;
     p.ky = ky;

@@ -131,14 +131,28 @@ Spectrum classify(const Finite& fine, const Finite& other, const Band& band, con
   return sp;
 }
 
+double Finite::rightmost_re() const {
+  double r = -std::numeric_limits<double>::infinity();
+  for (const cplx e : sigma) r = std::max(r, e.real());
+  return r;
+}
+
+double infinite_bound(const Operators& op, double infinite_factor) {
+  return infinite_factor * op.A.cwiseAbs().rowwise().sum().maxCoeff() / std::max(op.B.cwiseAbs().maxCoeff(), 1e-300);
+}
+
+Finite finite_part(const std::vector<Eigenpair>& ev, int size, double bound) {
+  Finite out;
+  out.size = size;
+  out.bound = bound;
+  for (const auto& e : ev)
+    if (std::isfinite(std::abs(e.sigma)) && std::abs(e.sigma) <= bound) out.sigma.push_back(e.sigma);
+  return out;
+}
+
 Finite eigenvalues(const model::Tangent& t, double kx, double ky, double infinite_factor) {
   const Operators op = operators(t, kx, ky);
-  Finite out;
-  out.size = static_cast<int>(op.A.rows());
-  out.bound = infinite_factor * op.A.cwiseAbs().rowwise().sum().maxCoeff() / std::max(op.B.cwiseAbs().maxCoeff(), 1e-300);
-  for (const auto& e : solve_dense_qz(op, false))
-    if (std::isfinite(std::abs(e.sigma)) && std::abs(e.sigma) <= out.bound) out.sigma.push_back(e.sigma);
-  return out;
+  return finite_part(solve_dense_qz(op, false), static_cast<int>(op.A.rows()), infinite_bound(op, infinite_factor));
 }
 
 }  // namespace stripes::stability

@@ -65,6 +65,9 @@ struct Series {
   std::vector<Sample> rows;
 };
 
+// The series as /series/* of an open file (checkpoints and `dem run`'s output).
+void write_series(io::H5File& f, const Series& series);
+
 // Runs s to cfg.end_step. Checkpoints carry the state, the series and observer sums.
 RunResult run_loop(System& s, const RunConfig& cfg, Series& series, const std::vector<Observer*>& observers);
 

@@ -19,6 +19,8 @@ struct Rheology {
 
 // -rheology_* (with which_model deciding which laws are required).
 Rheology read_rheology(MPI_Comm comm, Kind which_model, bool need_friction);
+// -flow_model: the one declaration of the model choice.
+Kind read_kind(MPI_Comm comm);
 // -flow_* and -rheology_*: the whole Physics except phi_const of model I (set from the base state).
 Physics read_physics(MPI_Comm comm);
 // -column_*: degree and map (default: sqrt for the μ(I) models, linear for the Newtonian film).

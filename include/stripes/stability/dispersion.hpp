@@ -83,7 +83,9 @@ class Dispersion {
  public:
   Dispersion(const Ladder& ladder, DispersionSettings s);
   // Never throws for a numerical failure at the point: the verdict is then `unresolved`.
-  Point at(double kx, double ky) const;
+  // With `levels`, the classified spectrum of every ladder level the analysis climbed (level 1 up
+  // to p.degree's) is returned in it: what `stripes spectrum` prints, without a second QZ.
+  Point at(double kx, double ky, std::vector<Spectrum>* levels = nullptr) const;
   // The spectrum at ladder level i (>= 1), classified against level i − 1.
   Spectrum spectrum(int level, double kx, double ky) const;
   // The eigenvector of p's candidate, at p.degree.
@@ -95,7 +97,9 @@ class Dispersion {
   const Ladder& ladder() const { return ladder_; }
 
  private:
-  Point analyse(double kx, double ky) const;
+  Point analyse(double kx, double ky, std::vector<Spectrum>* levels) const;
+  // Level i's spectrum `fine` classified against level i − 1's `other`.
+  Spectrum classified(int level, double kx, double ky, const Finite& fine, const Finite& other) const;
   // Ill-posedness in the direction of (kx, ky), at |k| = K = max(|k|, 1/d): the rightmost Re σ is
   // positive at the next degree of the ladder, larger than at the main degree by growth_factor,
   // and (unless the frozen analysis says ill-posed) larger still at 4K. A converged finite-k instability does not move with the degree; the

@@ -74,7 +74,13 @@ struct Finite {
   std::vector<cplx> sigma;
   int size = 0;       // unknowns of the problem: size − sigma.size() eigenvalues are infinite
   double bound = 0;   // infinite_factor ‖A‖∞/‖B‖max
+  // Largest Re σ (−inf if none): the one definition of "rightmost finite eigenvalue".
+  double rightmost_re() const;
 };
+// The bound beyond which an eigenvalue of (A, B) counts as infinite: factor ‖A‖∞/‖B‖max.
+double infinite_bound(const Operators& op, double infinite_factor);
+// The eigenvalues of a solver's output within `bound` (non-finite ones dropped).
+Finite finite_part(const std::vector<Eigenpair>& ev, int size, double bound);
 // Classify `fine` against `other`.
 Spectrum classify(const Finite& fine, const Finite& other, const Band& band, const ClassifySettings& s);
 
