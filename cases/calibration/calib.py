@@ -1,0 +1,78 @@
+"""Fitted parameters of chosen time blocks of a /cg group, with uncertainties (cases/calibration/
+study.py and compare.py; docs/cg.md, "Calibration study"). One chute is one angle, so its mu is known
+at one I-range only: the parameters are the linear Phi(I) of `stripes fit` (phi_c0, phi_c1, with its
+block-bootstrap sigma) and the means over the fitted cells of I, mu and phi (the chute's point on
+mu(I) and Phi(I); sigma by a block jackknife, each leave-one-out set fitted again).
+"""
+import hashlib
+import json
+import os
+import subprocess
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PARAMS = ["phi_c0", "phi_c1", "I_mean", "mu_mean", "phi_mean"]
+
+
+class Cg:
+    """The block sums of a /cg group; `full` lists its complete blocks."""
+
+    def __init__(self, path):
+        with h5py.File(path, "r") as f:
+            g = f["cg"]
+            self.attrs = {k: g.attrs[k] for k in g.attrs}
+            self.bs, self.bn = g["block_sums"][()], g["block_samples"][()]
+        cells = int(self.attrs["nz"]) * int(self.attrs["ny"])
+        self.shape = (cells, self.bs.shape[1] // cells)
+        self.full = np.flatnonzero(self.bn == int(self.attrs["block"]))
+
+    def write_subset(self, path, pick):
+        """A /cg group of the blocks `pick` only: sums and sample counts are the blocks' sums."""
+        with h5py.File(path, "w") as f:
+            g = f.create_group("cg")
+            for k, v in self.attrs.items():
+                g.attrs[k] = v
+            g["sum"] = self.bs[pick].sum(axis=0).reshape(self.shape)
+            g["sum_sq"] = np.zeros(self.shape)  # not used by the fit (single-sample variances)
+            g["samples"] = np.array([self.bn[pick].sum()], dtype=np.int64)
+            g["block_sums"] = self.bs[pick]
+            g["block_samples"] = self.bn[pick].astype(np.int64)
+
+
+def fit(stripes, path, bootstrap):
+    out = path[:-3] + "_fit.h5"
+    subprocess.run([stripes, "fit", os.path.join(HERE, "fit.yaml"), "-fit_input", path, "-output", out,
+                    "-fit_yaml", path[:-3] + "_fit.yaml", "-fit_bootstrap", str(bootstrap)],
+                   check=True, stdout=subprocess.DEVNULL)
+    with h5py.File(out, "r") as f:
+        q, cov = f["fit/phi_poly1/q"][()], f["fit/phi_poly1/cov"][()]
+        c = f["fit/cells"]
+        sel = (c["selected"][()] != 0) & (c["valid"][()] != 0)
+        means = [c[k][()][sel].mean() for k in ("I", "mu", "phi")]
+    return q, np.sqrt(np.diag(np.asarray(cov).reshape(2, 2))), means
+
+
+def parameters(stripes, work, tag, cg, pick):
+    """Values and sigmas of PARAMS from the blocks `pick` of `cg` (files under `work`, named `tag`)."""
+    key = hashlib.sha1(cg.bs[pick].tobytes()).hexdigest()  # reuse an earlier analysis of the same blocks
+    memo = os.path.join(work, tag + ".json")
+    if os.path.exists(memo) and json.load(open(memo))["key"] == key:
+        return json.load(open(memo))["result"]
+    path = os.path.join(work, tag + ".h5")
+    cg.write_subset(path, pick)
+    q, dq, means = fit(stripes, path, 200)
+    jack = []
+    for k in range(len(pick)):
+        p = os.path.join(work, f"{tag}_jk{k}.h5")
+        cg.write_subset(p, np.delete(pick, k))
+        jack.append(fit(stripes, p, 2)[2])  # its bootstrap is not used
+        for ext in (".h5", "_fit.h5", "_fit.yaml"):
+            os.remove(p[:-3] + ext)
+    jack = np.array(jack)
+    n = len(pick)
+    djack = np.sqrt((n - 1) / n * ((jack - jack.mean(axis=0)) ** 2).sum(axis=0))
+    result = [[float(x) for x in list(q) + list(means)], [float(x) for x in list(dq) + list(djack)]]
+    json.dump({"key": key, "result": result}, open(memo, "w"))
+    return result
