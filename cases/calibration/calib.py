@@ -76,3 +76,43 @@ def parameters(stripes, work, tag, cg, pick):
     result = [[float(x) for x in list(q) + list(means)], [float(x) for x in list(dq) + list(djack)]]
     json.dump({"key": key, "result": result}, open(memo, "w"))
     return result
+
+
+def chart(rows, theta, path):
+    """Fitted parameters against cost (rows of study.csv): the DEM's speed-against-accuracy chart."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import matplotlib.ticker
+    ref = next(r for r in rows if r["factor"] == "reference")
+    arrested = [r["setting"] for r in rows if r["state"] != "flowing"]
+    rows = [r for r in rows if r["state"] == "flowing"]
+    labels = {"phi_c0": r"$\Phi$ linear: $c_0$", "phi_c1": r"$\Phi$ linear: $c_1$",
+              "I_mean": r"mean $I$ (fitted cells)", "mu_mean": r"mean $\mu$", "phi_mean": r"mean $\phi$"}
+    style = {"reference": ("k", "*"), "averaging": ("tab:gray", "o"), "box": ("tab:blue", "s"),
+             "kn": ("tab:red", "^"), "dt": ("tab:green", "D"), "combined": ("tab:purple", "P")}
+    fig, axes = plt.subplots(1, len(PARAMS), figsize=(3.2 * len(PARAMS), 3.4), constrained_layout=True)
+    for ax, p in zip(axes, PARAMS):
+        ax.axhspan(ref[p] - 2 * ref[p + "_err"], ref[p] + 2 * ref[p + "_err"], color="0.9")
+        for fac, (col, mk) in style.items():
+            sel = [r for r in rows if r["factor"] == fac]
+            if not sel:
+                continue
+            ax.errorbar([r["particle_steps"] for r in sel], [r[p] for r in sel], [r[p + "_err"] for r in sel],
+                        fmt=mk, color=col, ms=5, capsize=2, label=fac, mfc=col if fac == "reference" else "none")
+            for r in sel:
+                if fac != "reference":
+                    ax.annotate(r["setting"], (r["particle_steps"], r[p]), fontsize=6, xytext=(3, 2),
+                                textcoords="offset points")
+        ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        ticks = [x for x in (5e7, 1e8, 2e8, 5e8, 1e9, 2e9) if
+                 min(r["particle_steps"] for r in rows) / 1.5 < x < max(r["particle_steps"] for r in rows) * 1.5]
+        ax.set_xticks(ticks, [f"{x:.0e}".replace("e+0", "e") for x in ticks])
+        ax.set_xlabel("cost [particle-steps]")
+        ax.set_title(labels[p], fontsize=9)
+    axes[0].legend(fontsize=7, title="arrested (not drawn): " + ", ".join(arrested) if arrested else None,
+                   title_fontsize=7)
+    fig.suptitle(f"{theta} deg chute, one factor at a time from the reference (band: reference $\\pm 2\\sigma$)",
+                 fontsize=9)
+    fig.savefig(path, dpi=110)

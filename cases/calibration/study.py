@@ -15,56 +15,86 @@ import sys
 import h5py
 import numpy as np
 
-from calib import PARAMS, Cg, parameters
+from calib import PARAMS, Cg, chart, parameters
 
 BIN, DIR, THETA = sys.argv[1], sys.argv[2], sys.argv[3]
 HERE = os.path.dirname(os.path.abspath(__file__))
 WORK = os.path.join(DIR, "analysis")
 os.makedirs(WORK, exist_ok=True)
+ARRESTED = 0.01  # mean velocity [sqrt(g d)] below which a chute counts as arrested
 NBLOCKS = 14  # complete blocks in t = 50..200 of every run: 140 time units averaged
 
 
 def cost(name, attrs):
-    """Grains (flowing + base), time step and CPU seconds of the run `name` of study.sh."""
+    """Grains (flowing + base), k_n, dt_fraction, dt and CPU seconds of the run `name` of study.sh."""
     log = os.path.join(DIR, f"{name}.t200.log")
     if os.path.exists(log):
-        m = re.search(r"dem run: (\d+) grains .* dt ([0-9.e+-]+);", open(log).read())
+        m = re.search(r"dem run: (\d+) grains", open(log).read())
         with h5py.File(os.path.join(DIR, f"{name}_checkpoint.h5"), "r") as f:
-            dt = f["params"].attrs["dt"]
+            a = f["params"].attrs
+            kn, dtf, dt = a["kn"], a["dt_fraction"], a["dt"]
         u, s, _ = open(os.path.join(DIR, f"{name}.t200.time")).read().split()[:3]
-        return int(m.group(1)), dt, float(u) + float(s)
+        return int(m.group(1)), kn, dtf, dt, float(u) + float(s)
     # the shipped reference (chute_23.h5): make.sh's base (807 grains with its 700 flowing), sampled
     # every 100 steps (chute8.yaml), CPU time not measured
-    return 807, attrs["sample_dt"] / 100, float("nan")
+    return 807, 5e4, 0.1, attrs["sample_dt"] / 100, float("nan")
 
 
-def row(setting, factor, attrs, v, e, t_avg, n_all, dt, cpu, t_run):
-    return dict(setting=setting, factor=factor, box=attrs["lx"], dt=dt, t_avg=t_avg, n_grains=n_all,
+def mean_velocity(path, t_avg):
+    """Mean downslope velocity of the flowing grains over the fitted window (/series of the run)."""
+    with h5py.File(path, "r") as f:
+        t, u = f["series/t"][()], f["series/ux"][()]
+    return float(u[(t >= 50) & (t < 50 + t_avg)].mean())
+
+
+def row(setting, factor, attrs, v, e, t_avg, n_all, kn, dtf, dt, cpu, t_run, u):
+    return dict(setting=setting, factor=factor, box=attrs["lx"], kn=kn, dt_fraction=dtf, dt=dt, t_avg=t_avg, n_grains=n_all,
+                u_mean=u, state="flowing" if u > ARRESTED else "arrested",
                 cpu_s=cpu, particle_steps=n_all * round(t_run / dt),
                 **{p: x for p, x in zip(PARAMS, v)}, **{p + "_err": x for p, x in zip(PARAMS, e)})
 
 
-def main():
-    finished = sorted(n[:-len(".t200.time")] for n in os.listdir(DIR) if n.endswith(".t200.time"))
-    ref_file = os.path.join(DIR, "ref.h5") if "ref" in finished else os.path.join(HERE, f"chute_{THETA}.h5")
-    runs = [("ref", ref_file)] + [(n, os.path.join(DIR, n + ".h5")) for n in finished if n != "ref"]
-    rows = []
-    for name, path in runs:
-        cg = Cg(path)
-        attrs, full = cg.attrs, cg.full
-        n_all, dt, cpu = cost(name, attrs)
-        if name == "ref":
-            # time subsets: the first k complete blocks after t = 50; cost: the run up to their end
-            for k in (4, 5, 7, 10, NBLOCKS):  # the jackknife needs 3 blocks left
-                v, e = parameters(BIN, WORK, f"ref_T{10 * k}", cg, full[:k])
-                t_run = 50 + 10 * k
-                rows.append(row("reference" if k == NBLOCKS else f"T{10 * k}",
-                                "reference" if k == NBLOCKS else "averaging", attrs, v, e, 10 * k, n_all, dt,
-                                cpu * t_run / 200, t_run))
-            continue
-        v, e = parameters(BIN, WORK, name, cg, full[:NBLOCKS])
-        rows.append(row(name, name.rstrip("0123456789."), attrs, v, e, 10 * min(NBLOCKS, len(full)), n_all, dt,
-                        cpu, 200))
+def verdict(r, ref):
+    """yes, or why not: arrested, the parameter furthest off, or the parameter whose sigma grew most."""
+    if r["state"] != "flowing":
+        return "no: arrests"
+    far = max(PARAMS, key=lambda p: r[p + "_nsigma"])
+    if r[far + "_nsigma"] >= 2:
+        return f"no: {far} {r[far + '_nsigma']:.1f}σ"
+    loose = max(PARAMS, key=lambda p: r[p + "_err"] / ref[p + "_err"])
+    ratio = r[loose + "_err"] / ref[loose + "_err"]
+    return "yes" if ratio <= 2 else f"no: σ of {loose} ×{ratio:.2f}"
+
+
+def markdown(rows):
+    """The table of docs/cg.md ("Calibration study"), printed."""
+    print("| setting | box | k_n | dt/t_c | T | ū | particle-steps | CPU [s] | Φ c0 | Φ c1 | mean I | mean μ | mean φ "
+          "| max \\|Δ\\|/σ | same |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    ref = next(r for r in rows if r["factor"] == "reference")
+    for r in rows:
+        cells = []
+        for p, d in zip(PARAMS, (4, 3, 4, 4, 5)):
+            cells.append(f"{r[p]:.{d}f} ± {r[p + '_err']:.{d}f}" if r["state"] == "flowing" else "–")
+        if r["state"] != "flowing":
+            r = dict(r, max_nsigma=float("nan"))
+        print(f"| {r['setting']} | {r['box']:g} | {r['kn']:.3g} | 1/{1 / r['dt_fraction']:.0f} | {r['t_avg']} "
+              f"| {r['u_mean']:.2f} | {r['particle_steps']:.3g} | {r['cpu_s']:.0f} | " + " | ".join(cells) +
+              f" | {r['max_nsigma']:.1f} | {verdict(r, ref)} |")
+
+
+def evaluate(name, path, k, setting, factor):
+    """The row of the first k complete blocks of the run `name` (file `path`)."""
+    cg = Cg(path)
+    n_all, kn, dtf, dt, cpu = cost(name, cg.attrs)
+    t_run = 200 if k == NBLOCKS else 50 + 10 * k  # the runs go on to t = 200 (a partial block)
+    tag = name if name != "ref" and k == NBLOCKS else f"{name}_T{10 * k}"
+    v, e = parameters(BIN, WORK, tag, cg, cg.full[:k])
+    return row(setting, factor, cg.attrs, v, e, 10 * k, n_all, kn, dtf, dt, cpu * t_run / 200, t_run,
+               mean_velocity(path, 10 * k))
+
+
+def judge(rows):
     ref = next(r for r in rows if r["factor"] == "reference")
     for r in rows:
         worst, precise = 0.0, True
@@ -74,52 +104,42 @@ def main():
             worst = max(worst, z)
             precise &= r[p + "_err"] <= 2 * ref[p + "_err"]
         r["max_nsigma"] = worst
-        r["passes"] = int(worst < 2 and precise)
+        r["passes"] = int(worst < 2 and precise and r["state"] == "flowing")
+
+
+def main():
+    finished = sorted(n[:-len(".t200.time")] for n in os.listdir(DIR) if n.endswith(".t200.time"))
+    shipped = os.path.join(HERE, f"chute_{THETA}.h5")
+    ref_file = os.path.join(DIR, "ref.h5") if "ref" in finished else shipped
+    if ref_file != shipped:
+        same = np.array_equal(Cg(ref_file).bs, Cg(shipped).bs)
+        print(f"the reference run's block sums {'equal' if same else 'DIFFER FROM'} those of {shipped}")
+    # time subsets of the reference: its first k complete blocks after t = 50 (the jackknife needs 3 left)
+    rows = [evaluate("ref", ref_file, k, "reference" if k == NBLOCKS else f"T{10 * k}",
+                     "reference" if k == NBLOCKS else "averaging") for k in (4, 5, 7, 10, NBLOCKS)]
+    rows += [evaluate(n, os.path.join(DIR, n + ".h5"), NBLOCKS, n, re.match(r"[a-z]+", n).group(0))
+             for n in finished if n != "ref"]
+    judge(rows)
+    # the two savings together: the cheapest passing run, averaged only as long as the shortest passing T
+    t_ok = [r["t_avg"] for r in rows if r["factor"] == "averaging" and r["passes"]]
+    runs_ok = [r for r in rows if r["factor"] not in ("reference", "averaging") and r["passes"]]
+    if t_ok and runs_ok:
+        best = min(runs_ok, key=lambda r: r["particle_steps"])
+        rows.append(evaluate(best["setting"], os.path.join(DIR, best["setting"] + ".h5"), min(t_ok) // 10,
+                             f"{best['setting']}+T{min(t_ok)}", "combined"))
+        judge(rows)
     keys = list(rows[0].keys())
     with open(os.path.join(HERE, "study.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{r[k]:.6g}" if isinstance(r[k], float) else r[k]) for k in keys})
-    chart(rows, os.path.join(HERE, "..", "..", "docs", "figures", "calibration_study.png"))
+    chart(rows, THETA, os.path.join(HERE, "..", "..", "docs", "figures", "calibration_study.png"))
+    markdown(rows)
     for r in rows:
-        print(f"{r['setting']:9s} cost {r['particle_steps']:.3g} ({r['cpu_s']:.0f} s) " +
+        print(f"{r['setting']:9s} u {r['u_mean']:.3f} cost {r['particle_steps']:.3g} ({r['cpu_s']:.0f} s) " +
               " ".join(f"{p} {r[p]:.4g}+-{r[p + '_err']:.2g} ({r[p + '_nsigma']:.1f})" for p in PARAMS) +
               f" pass {r['passes']}")
-
-
-def chart(rows, path):
-    """Fitted parameters against cost: the DEM's speed-against-accuracy chart."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import matplotlib.ticker
-    ref = next(r for r in rows if r["factor"] == "reference")
-    labels = {"phi_c0": r"$\Phi$ linear: $c_0$", "phi_c1": r"$\Phi$ linear: $c_1$",
-              "I_mean": r"mean $I$ (fitted cells)", "mu_mean": r"mean $\mu$", "phi_mean": r"mean $\phi$"}
-    style = {"reference": ("k", "*"), "averaging": ("tab:gray", "o"), "box": ("tab:blue", "s"),
-             "kn": ("tab:red", "^"), "dt": ("tab:green", "D")}
-    fig, axes = plt.subplots(1, len(PARAMS), figsize=(3.2 * len(PARAMS), 3.4), constrained_layout=True)
-    for ax, p in zip(axes, PARAMS):
-        ax.axhspan(ref[p] - 2 * ref[p + "_err"], ref[p] + 2 * ref[p + "_err"], color="0.9")
-        for fac, (col, mk) in style.items():
-            sel = [r for r in rows if r["factor"] == fac]
-            if not sel:
-                continue
-            ax.errorbar([r["particle_steps"] for r in sel], [r[p] for r in sel], [r[p + "_err"] for r in sel],
-                        fmt=mk, color=col, ms=5, capsize=2, label=fac, mfc=col if fac == "reference" else "none")
-            for r in sel:
-                if fac != "reference":
-                    ax.annotate(r["setting"], (r["particle_steps"], r[p]), fontsize=6, xytext=(3, 2),
-                                textcoords="offset points")
-        ax.set_xscale("log")
-        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-        ax.set_xlabel("cost [particle-steps]")
-        ax.set_title(labels[p], fontsize=9)
-    axes[0].legend(fontsize=7)
-    fig.suptitle(f"{THETA} deg chute, one factor at a time from the reference (band: reference $\\pm 2\\sigma$)",
-                 fontsize=9)
-    fig.savefig(path, dpi=110)
 
 
 main()
