@@ -6,7 +6,9 @@
 # make.sh run), so that LAMMPS covers the same t = 50-200 from the same state as the shipped file.
 # Needs `lmp` (Debian's lammps). Prints the table rows of docs/cg.md (compare.py: ours, LAMMPS,
 # |difference| in combined sigma) and writes them to $OUT/compare.csv.
-# Usage: cases/calibration/compare_lammps.sh [path/to/stripes] [angle (23)] [T0 (200)]
+# With the angle "all" (after the runs at 22, 23, 24 and the same T0): no run, the three chutes of
+# each code fitted together (I = 0.025-0.2: the cubic mu(I) is determined), ours against LAMMPS.
+# Usage: cases/calibration/compare_lammps.sh [path/to/stripes] [angle (23) | all] [T0 (200)]
 #        (from the repository root)
 set -e
 BIN=${1:-build/bin/stripes}
@@ -16,6 +18,15 @@ OUT=out/calibration/lammps$TH
 [ "$T0" = 200 ] || OUT=${OUT}_t$T0
 command -v lmp > /dev/null || { echo "no lmp: skipped"; exit 0; }
 mkdir -p "$OUT"
+if [ "$TH" = all ]; then
+  suffix=""; [ "$T0" = 200 ] || suffix=_t$T0
+  ours=cases/calibration/chute_22.h5,cases/calibration/chute_23.h5,cases/calibration/chute_24.h5
+  lammps=$(for th in 22 23 24; do printf '%s,' "out/calibration/lammps$th$suffix/cg.h5"; done | sed 's/,$//')
+  "$BIN" fit cases/calibration/fit.yaml -fit_input "$lammps" -output "$OUT/fit_lammps.h5" -fit_yaml "$OUT/lammps.yaml"
+  "$BIN" fit cases/calibration/fit.yaml -fit_input "$ours" -output "$OUT/fit_ours.h5" -fit_yaml "$OUT/ours.yaml"
+  /usr/bin/python3 cases/calibration/compare.py "$BIN" "$OUT" "$ours" "$lammps"
+  exit 0
+fi
 export OMP_NUM_THREADS=1
 START=out/calibration/run_$TH.h5
 if [ "$T0" != 200 ]; then

@@ -24,35 +24,37 @@ THETA=23
 mkdir -p "$DIR"
 export OMP_NUM_THREADS=1
 
-# name lx(=ly) n kn dt_fraction t_end   (run order: cheap first). The reference is the shipped
-# chute_23.h5: the same options and base as make.sh's 23 deg run, which reproduces it bit for bit.
-SETTINGS='box4 4 175 5.0e4 0.1 200
-dt0.2 8 700 5.0e4 0.2 200
-kn0.25 8 700 1.25e4 0.1 200
-kn0.5 8 700 2.5e4 0.1 200
-box6 6 394 5.0e4 0.1 200
-kn2 8 700 1.0e5 0.1 200
-dt0.05 8 700 5.0e4 0.05 200
-box12 12 1575 5.0e4 0.1 200'
-# the reference itself (rerun it here to measure its CPU time; study.py then uses it):
-#   ref 8 700 5.0e4 0.1 200
+# name lx(=ly) n kn dt_fraction t_end seed   (run order: cheap first). The reference "ref" is
+# make.sh's 23 deg run (the shipped chute_23.h5, which study.py uses when ref has not been run here);
+# box4s2 places the grains with another seed on the same base (box4 arrests: by chance?).
+SETTINGS='box4 4 175 5.0e4 0.1 200 1
+dt0.2 8 700 5.0e4 0.2 200 1
+kn0.25 8 700 1.25e4 0.1 200 1
+kn0.5 8 700 2.5e4 0.1 200 1
+box6 6 394 5.0e4 0.1 200 1
+kn2 8 700 1.0e5 0.1 200 1
+dt0.05 8 700 5.0e4 0.05 200 1
+box12 12 1575 5.0e4 0.1 200 1
+ref 8 700 5.0e4 0.1 200 1
+box4s2 4 175 5.0e4 0.1 200 2
+box5 5 273 5.0e4 0.1 200 1'
 
-run_one() {  # name lx n kn dtf t_end
+run_one() {  # name lx n kn dtf t_end seed
   base="$DIR/base_$2.h5"
   [ -f "$base" ] || "$BIN" dem base "$CASE" -dem_lx "$2" -dem_ly "$2" -output "$base" > "$DIR/base_$2.log"
   [ -f "$DIR/$1.t$6.time" ] && return 0
   # CPU seconds (user, system) and wall seconds of this leg; a resumed leg counts only its own time
   /usr/bin/time -f "%U %S %e" -o "$DIR/$1.t$6.part" "$BIN" dem run "$CASE" -dem_theta $THETA \
     -dem_lx "$2" -dem_ly "$2" -dem_n "$3" -dem_kn "$4" -dem_dt_fraction "$5" -dem_t_end "$6" \
-    -dem_base_file "$base" -output "$DIR/$1.h5" > "$DIR/$1.t$6.log" 2>&1
+    -dem_seed "$7" -dem_base_file "$base" -output "$DIR/$1.h5" > "$DIR/$1.t$6.log" 2>&1
   mv "$DIR/$1.t$6.part" "$DIR/$1.t$6.time"
 }
 
 case "$STAGE" in
   run)
-    echo "$SETTINGS" | while read -r name lx n kn dtf tend; do
+    echo "$SETTINGS" | while read -r name lx n kn dtf tend seed; do
       echo "$(date -u +%H:%M:%S) $name t_end=$tend"
-      run_one "$name" "$lx" "$n" "$kn" "$dtf" "$tend"
+      run_one "$name" "$lx" "$n" "$kn" "$dtf" "$tend" "$seed"
     done ;;
   analyse)
     /usr/bin/python3 cases/calibration/study.py "$BIN" "$DIR" "$THETA" ;;
