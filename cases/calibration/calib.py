@@ -41,6 +41,24 @@ class Cg:
             g["block_samples"] = self.bn[pick].astype(np.int64)
 
 
+def inflation(t, u, t0, t1, block=10.0):
+    """How much blocks of `block` time units underestimate the standard error of the mean of the
+    series u(t) over [t0, t1): the error from its integrated autocorrelation time (summed up to the
+    first zero of the autocorrelation) over the error from the spread of the block means; at least 1.
+    The flow's slow collective fluctuations (the mean velocity) set it; it is applied to all the
+    parameters of a run."""
+    x = u[(t >= t0) & (t < t1)]
+    dt = float(np.median(np.diff(t)))
+    x = x - x.mean()
+    n = len(x)
+    c = np.array([np.dot(x[:n - k], x[k:]) / (n - k) for k in range(n // 3)]) / x.var()
+    first_zero = int(np.argmax(c < 0)) if (c < 0).any() else len(c)
+    tau = dt * (0.5 + c[1:first_zero].sum())
+    m = int(round(block / dt))
+    b = x[: n // m * m].reshape(-1, m).mean(axis=1)
+    return max(1.0, np.sqrt(x.var() * 2 * tau / (n * dt)) / (b.std(ddof=1) / np.sqrt(len(b))))
+
+
 def fit(stripes, path, bootstrap):
     out = path[:-3] + "_fit.h5"
     subprocess.run([stripes, "fit", os.path.join(HERE, "fit.yaml"), "-fit_input", path, "-output", out,
@@ -85,21 +103,29 @@ def chart(rows, theta, path):
     import matplotlib.pyplot as plt
     import matplotlib.ticker
     ref = next(r for r in rows if r["factor"] == "reference")
-    arrested = [r["setting"] for r in rows if r["state"] != "flowing"]
-    rows = [r for r in rows if r["state"] == "flowing"]
+    def off(r):  # arrested, or in another flow state (more than 50 % off the reference's I)
+        return r["state"] != "flowing" or abs(r["I_mean"] / ref["I_mean"] - 1) > 0.5
+    hidden = [f"{r['setting']} ({r['state'] if r['state'] != 'flowing' else 'I = %.2f' % r['I_mean']})"
+              for r in rows if off(r)]
+    rows = [r for r in rows if not off(r)]
     labels = {"phi_c0": r"$\Phi$ linear: $c_0$", "phi_c1": r"$\Phi$ linear: $c_1$",
               "I_mean": r"mean $I$ (fitted cells)", "mu_mean": r"mean $\mu$", "phi_mean": r"mean $\phi$"}
     style = {"reference": ("k", "*"), "averaging": ("tab:gray", "o"), "box": ("tab:blue", "s"),
              "kn": ("tab:red", "^"), "dt": ("tab:green", "D"), "combined": ("tab:purple", "P")}
-    fig, axes = plt.subplots(1, len(PARAMS), figsize=(3.2 * len(PARAMS), 3.4), constrained_layout=True)
+    fig, axes = plt.subplots(2, 3, figsize=(11, 6.6), constrained_layout=True)
+    axes = axes.ravel()
     for ax, p in zip(axes, PARAMS):
-        ax.axhspan(ref[p] - 2 * ref[p + "_err"], ref[p] + 2 * ref[p + "_err"], color="0.9")
+        big = 2 * ref[p + "_err"] * ref["inflation"]
+        ax.axhspan(ref[p] - big, ref[p] + big, color="0.93")
+        ax.axhspan(ref[p] - 2 * ref[p + "_err"], ref[p] + 2 * ref[p + "_err"], color="0.84")
         for fac, (col, mk) in style.items():
             sel = [r for r in rows if r["factor"] == fac]
             if not sel:
                 continue
-            ax.errorbar([r["particle_steps"] for r in sel], [r[p] for r in sel], [r[p + "_err"] for r in sel],
-                        fmt=mk, color=col, ms=5, capsize=2, label=fac, mfc=col if fac == "reference" else "none")
+            x, y = [r["particle_steps"] for r in sel], [r[p] for r in sel]
+            ax.errorbar(x, y, [r[p + "_err"] * r["inflation"] for r in sel], fmt="none", color=col, alpha=0.35, lw=3)
+            ax.errorbar(x, y, [r[p + "_err"] for r in sel], fmt=mk, color=col, ms=5, capsize=2, label=fac,
+                        mfc=col if fac == "reference" else "none")
             for r in sel:
                 if fac != "reference":
                     ax.annotate(r["setting"], (r["particle_steps"], r[p]), fontsize=6, xytext=(3, 2),
@@ -111,8 +137,10 @@ def chart(rows, theta, path):
         ax.set_xticks(ticks, [f"{x:.0e}".replace("e+0", "e") for x in ticks])
         ax.set_xlabel("cost [particle-steps]")
         ax.set_title(labels[p], fontsize=9)
-    axes[0].legend(fontsize=7, title="arrested (not drawn): " + ", ".join(arrested) if arrested else None,
-                   title_fontsize=7)
-    fig.suptitle(f"{theta} deg chute, one factor at a time from the reference (band: reference $\\pm 2\\sigma$)",
-                 fontsize=9)
+    axes[-1].axis("off")
+    axes[-1].legend(*axes[0].get_legend_handles_labels(), fontsize=8, loc="center",
+                    title="not drawn: " + ", ".join(hidden) if hidden else None, title_fontsize=8)
+    fig.suptitle(f"{theta} deg chute, one factor at a time from the reference\n"
+                 r"(bands: reference $\pm 2\sigma$, pale $\pm 2\sigma\times$inflation; "
+                 r"bars: $\sigma$, pale $\sigma\times$inflation)", fontsize=10)
     fig.savefig(path, dpi=110)

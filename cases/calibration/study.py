@@ -15,7 +15,7 @@ import sys
 import h5py
 import numpy as np
 
-from calib import PARAMS, Cg, chart, parameters
+from calib import PARAMS, Cg, chart, inflation, parameters
 
 BIN, DIR, THETA = sys.argv[1], sys.argv[2], sys.argv[3]
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -40,47 +40,51 @@ def cost(name, attrs):
     return 807, 5e4, 0.1, attrs["sample_dt"] / 100, float("nan")
 
 
-def mean_velocity(path, t_avg):
-    """Mean downslope velocity of the flowing grains over the fitted window (/series of the run)."""
+def velocity(path, t_avg):
+    """Mean downslope velocity of the flowing grains over the fitted window (/series of the run) and
+    the run's error inflation (calib.inflation over its whole fitted window, t = 50-190)."""
     with h5py.File(path, "r") as f:
         t, u = f["series/t"][()], f["series/ux"][()]
-    return float(u[(t >= 50) & (t < 50 + t_avg)].mean())
+    return float(u[(t >= 50) & (t < 50 + t_avg)].mean()), float(inflation(t, u, 50, 50 + 10 * NBLOCKS))
 
 
-def row(setting, factor, attrs, v, e, t_avg, n_all, kn, dtf, dt, cpu, t_run, u):
+def row(setting, factor, attrs, v, e, t_avg, n_all, kn, dtf, dt, cpu, t_run, u_infl):
+    u, infl = u_infl
     return dict(setting=setting, factor=factor, box=attrs["lx"], kn=kn, dt_fraction=dtf, dt=dt, t_avg=t_avg, n_grains=n_all,
-                u_mean=u, state="flowing" if u > ARRESTED else "arrested",
+                u_mean=u, state="flowing" if u > ARRESTED else "arrested", inflation=infl,
                 cpu_s=cpu, particle_steps=n_all * round(t_run / dt),
                 **{p: x for p, x in zip(PARAMS, v)}, **{p + "_err": x for p, x in zip(PARAMS, e)})
 
 
-def verdict(r, ref):
+def verdict(r, ref, corr=""):
     """yes, or why not: arrested, the parameter furthest off, or the parameter whose sigma grew most."""
     if r["state"] != "flowing":
         return "no: arrests"
-    far = max(PARAMS, key=lambda p: r[p + "_nsigma"])
-    if r[far + "_nsigma"] >= 2:
-        return f"no: {far} {r[far + '_nsigma']:.1f}σ"
+    far = max(PARAMS, key=lambda p: r[p + "_nsigma" + corr])
+    if r[far + "_nsigma" + corr] >= 2:
+        return f"no: {far} {r[far + '_nsigma' + corr]:.1f}σ"
+    f = r["inflation"] / ref["inflation"] if corr else 1.0
     loose = max(PARAMS, key=lambda p: r[p + "_err"] / ref[p + "_err"])
-    ratio = r[loose + "_err"] / ref[loose + "_err"]
+    ratio = f * r[loose + "_err"] / ref[loose + "_err"]
     return "yes" if ratio <= 2 else f"no: σ of {loose} ×{ratio:.2f}"
 
 
 def markdown(rows):
     """The table of docs/cg.md ("Calibration study"), printed."""
     print("| setting | box | k_n | dt/t_c | T | ū | particle-steps | CPU [s] | Φ c0 | Φ c1 | mean I | mean μ | mean φ "
-          "| max \\|Δ\\|/σ | same |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| max \\|Δ\\|/σ | same | inflation | same, σ × inflation |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     ref = next(r for r in rows if r["factor"] == "reference")
     for r in rows:
         cells = []
         for p, d in zip(PARAMS, (4, 3, 4, 4, 5)):
             cells.append(f"{r[p]:.{d}f} ± {r[p + '_err']:.{d}f}" if r["state"] == "flowing" else "–")
         if r["state"] != "flowing":
-            r = dict(r, max_nsigma=float("nan"))
+            r = dict(r, max_nsigma=float("nan"), max_nsigma_corr=float("nan"))
         print(f"| {r['setting']} | {r['box']:g} | {r['kn']:.3g} | 1/{1 / r['dt_fraction']:.0f} | {r['t_avg']} "
               f"| {r['u_mean']:.2f} | {r['particle_steps']:.3g} | {r['cpu_s']:.0f} | " + " | ".join(cells) +
-              f" | {r['max_nsigma']:.1f} | {verdict(r, ref)} |")
+              f" | {r['max_nsigma']:.1f} | {verdict(r, ref)} | {r['inflation']:.2f} | {r['max_nsigma_corr']:.1f}: "
+              f"{verdict(r, ref, '_corr')} |")
 
 
 def evaluate(name, path, k, setting, factor):
@@ -91,20 +95,25 @@ def evaluate(name, path, k, setting, factor):
     tag = name if name != "ref" and k == NBLOCKS else f"{name}_T{10 * k}"
     v, e = parameters(BIN, WORK, tag, cg, cg.full[:k])
     return row(setting, factor, cg.attrs, v, e, 10 * k, n_all, kn, dtf, dt, cpu * t_run / 200, t_run,
-               mean_velocity(path, 10 * k))
+               velocity(path, 10 * k))
 
 
 def judge(rows):
+    """|Δ|/σ and the verdict of every row against the reference: with the block errors (`passes`, the
+    rule fixed before the runs) and with each run's errors times its inflation (`passes_corr`)."""
     ref = next(r for r in rows if r["factor"] == "reference")
-    for r in rows:
-        worst, precise = 0.0, True
-        for p in PARAMS:
-            z = abs(r[p] - ref[p]) / np.hypot(r[p + "_err"], ref[p + "_err"]) if r is not ref else 0.0
-            r[p + "_nsigma"] = z
-            worst = max(worst, z)
-            precise &= r[p + "_err"] <= 2 * ref[p + "_err"]
-        r["max_nsigma"] = worst
-        r["passes"] = int(worst < 2 and precise and r["state"] == "flowing")
+    for corr in ("", "_corr"):
+        for r in rows:
+            f, fr = (r["inflation"], ref["inflation"]) if corr else (1.0, 1.0)
+            worst, precise = 0.0, True
+            for p in PARAMS:
+                e, er = f * r[p + "_err"], fr * ref[p + "_err"]
+                z = abs(r[p] - ref[p]) / np.hypot(e, er) if r is not ref else 0.0
+                r[p + "_nsigma" + corr] = z
+                worst = max(worst, z)
+                precise &= e <= 2 * er
+            r["max_nsigma" + corr] = worst
+            r["passes" + corr] = int(worst < 2 and precise and r["state"] == "flowing")
 
 
 def main():
@@ -122,7 +131,7 @@ def main():
     judge(rows)
     # the two savings together: the cheapest passing run, averaged only as long as the shortest passing T
     t_ok = [r["t_avg"] for r in rows if r["factor"] == "averaging" and r["passes"]]
-    runs_ok = [r for r in rows if r["factor"] not in ("reference", "averaging") and r["passes"]]
+    runs_ok = [r for r in rows if r["factor"] not in ("reference", "averaging") and r["passes"]]  # a priori rule
     if t_ok and runs_ok:
         best = min(runs_ok, key=lambda r: r["particle_steps"])
         rows.append(evaluate(best["setting"], os.path.join(DIR, best["setting"] + ".h5"), min(t_ok) // 10,

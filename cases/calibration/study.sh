@@ -26,7 +26,8 @@ export OMP_NUM_THREADS=1
 
 # name lx(=ly) n kn dt_fraction t_end seed   (run order: cheap first). The reference "ref" is
 # make.sh's 23 deg run (the shipped chute_23.h5, which study.py uses when ref has not been run here);
-# box4s2 places the grains with another seed on the same base (box4 arrests: by chance?).
+# box4s2, box12s2 place the grains with another seed on the same base (box4 arrests: by chance?
+# box12 flows slower than the reference: by chance?).
 SETTINGS='box4 4 175 5.0e4 0.1 200 1
 dt0.2 8 700 5.0e4 0.2 200 1
 kn0.25 8 700 1.25e4 0.1 200 1
@@ -37,7 +38,8 @@ dt0.05 8 700 5.0e4 0.05 200 1
 box12 12 1575 5.0e4 0.1 200 1
 ref 8 700 5.0e4 0.1 200 1
 box4s2 4 175 5.0e4 0.1 200 2
-box5 5 273 5.0e4 0.1 200 1'
+box5 5 273 5.0e4 0.1 200 1
+box12s2 12 1575 5.0e4 0.1 200 2'
 
 run_one() {  # name lx n kn dtf t_end seed
   base="$DIR/base_$2.h5"
