@@ -1,7 +1,8 @@
 #!/bin/sh
 # Rebuilds the calibration data of this folder (docs/cg.md, "Fitting"): the base, one uniform chute
 # per angle coarse-grained during the run, the /cg groups copied into chute_<angle>.h5 (fields, no
-# particles), and the fitted rheology. Cost: about 2 CPU minutes per angle (one core, 2026-12-16).
+# particles), and the fitted rheology. Cost: about 2 CPU minutes per angle (one core, 2026-12-16);
+# the 23 deg run measured 43 CPU s (2.24e8 particle-steps; study.sh, shared 2-core VM).
 # Shipped: chute_22.h5 and chute_24.h5 were made by these commands; chute_23.h5 and chute_25.h5 by
 # the same option values given as cases/dem_tiny.yaml -dem_lx 8 -dem_ly 8 -dem_n 700 ... (their
 # provenance attributes), with the identical base; rerunning this script reproduces all four /cg

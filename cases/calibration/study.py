@@ -2,9 +2,11 @@
 
 For every run of study.sh and for time subsets of the reference, the parameters of calib.py
 (linear Phi(I); mean I, mu, phi of the fitted cells; with sigmas) of its first 14 complete blocks
-(t = 50-190) and the cost (CPU seconds of `dem run`, particle-steps). A setting passes when every parameter is
-within 2 sigma (combined) of the reference and its sigma is at most twice the reference's (a noisy
-setting would otherwise pass by its noise alone). Writes study.csv next to this file and the chart docs/figures/calibration_study.png.
+(t = 50-190) and the cost (CPU seconds of `dem run`, particle-steps). A setting passes when every
+parameter is within 2 sigma (combined) of the reference and its sigma is at most twice the
+reference's (a noisy setting would otherwise pass by its noise alone); `passes_corr` repeats the
+test with every sigma times its run's inflation (calib.inflation). Writes study.csv next to this
+file and the chart docs/figures/calibration_study.png, and prints the table of docs/cg.md.
 Usage: study.py path/to/stripes STUDY_DIR THETA
 """
 import csv
@@ -126,8 +128,8 @@ def main():
     # time subsets of the reference: its first k complete blocks after t = 50 (the jackknife needs 3 left)
     rows = [evaluate("ref", ref_file, k, "reference" if k == NBLOCKS else f"T{10 * k}",
                      "reference" if k == NBLOCKS else "averaging") for k in (4, 5, 7, 10, NBLOCKS)]
-    rows += [evaluate(n, os.path.join(DIR, n + ".h5"), NBLOCKS, n, re.match(r"[a-z]+", n).group(0))
-             for n in finished if n != "ref"]
+    rows += sorted((evaluate(n, os.path.join(DIR, n + ".h5"), NBLOCKS, n, re.match(r"[a-z]+", n).group(0))
+                    for n in finished if n != "ref"), key=lambda r: (r["factor"], r["particle_steps"], r["setting"]))
     judge(rows)
     # the two savings together: the cheapest passing run, averaged only as long as the shortest passing T
     t_ok = [r["t_avg"] for r in rows if r["factor"] == "averaging" and r["passes"]]

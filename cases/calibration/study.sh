@@ -12,7 +12,7 @@
 # rerun resumes unfinished runs from their checkpoints and skips finished ones.
 #
 # Usage (from the repository root):
-#   cases/calibration/study.sh run     [path/to/stripes]   the DEM runs (about 9 reference runs of ~2 CPU min)
+#   cases/calibration/study.sh run     [path/to/stripes]   the DEM runs (2.7e9 particle-steps, 9 CPU min)
 #   cases/calibration/study.sh analyse [path/to/stripes]   fits -> cases/calibration/study.csv, study.png
 # STUDY_DIR (default out/calibration/study) holds the runs, their logs and CPU times.
 set -e
