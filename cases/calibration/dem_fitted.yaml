@@ -3,6 +3,8 @@
 # sigma 0.5 d, fitted by `stripes fit` (mu cubic, Phi quadratic, block bootstrap). Valid only over
 # the fitted I-range (0.025-0.22): the steady chutes of this depth do not reach larger I.
 # The rheology block below is cases/calibration/rheology.yaml (its comments list every fit).
+# The calibration study (cases/calibration/study.sh, docs/cg.md) finds 12 x 12 boxes flowing at 23 deg
+# with a 6-9 % lower I than this 8 x 8 box (two runs): this mu(I) is probably a few per cent high in I.
 flow:
   model: C
   theta: 24.0       # deg, inside the fitted range
