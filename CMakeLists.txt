@@ -22,6 +22,8 @@ pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET SLEPc)
 # PETSc links the OpenMPI build of HDF5; a plain find_package(HDF5) would find the serial one and
 # the binary would load both. Take HDF5 from the same pkg-config module PETSc's build uses.
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+# Case files: a real YAML parser (line numbers in errors, duplicate keys detected by our walk).
+pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -64,7 +66,7 @@ endforeach()
 add_library(stripes_core OBJECT ${petsc_srcs})
 add_dependencies(stripes_core stripes_revision)
 target_include_directories(stripes_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(stripes_core PUBLIC PkgConfig::SLEPC PkgConfig::PETSC PkgConfig::HDF5
+target_link_libraries(stripes_core PUBLIC PkgConfig::SLEPC PkgConfig::PETSC PkgConfig::HDF5 PkgConfig::YAMLCPP
   MPI::MPI_CXX MPI::MPI_C Eigen3::Eigen OpenMP::OpenMP_CXX ${LAPACK_LIBRARIES})
 
 add_library(stripes STATIC ${stripes_objects} $<TARGET_OBJECTS:stripes_core>)

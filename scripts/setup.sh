@@ -7,7 +7,7 @@ build=${1:-$here/build}
 
 packages=(cmake g++ make pkg-config git
   libpetsc-real-dev libslepc-real-dev libeigen3-dev libhdf5-openmpi-dev libopenmpi-dev openmpi-bin
-  liblapack-dev libgtest-dev libgmock-dev
+  liblapack-dev libgtest-dev libgmock-dev libyaml-cpp-dev
   python3-numpy python3-scipy python3-matplotlib python3-h5py jupyter-nbconvert python3-ipykernel
   lammps)
 missing=()

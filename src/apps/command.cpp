@@ -21,7 +21,7 @@ Command::Command(std::string n, std::string s, Run r, std::vector<std::string> p
 const std::vector<const Command*>& registry() { return mutable_registry(); }
 
 void Context::check_options(bool solvers_pending) const {
-  if (!help) io::check_unused_options(owned, solvers_pending);
+  if (!help || dry_run) io::check_unused_options(owned, solvers_pending);
 }
 
 }  // namespace stripes::apps

@@ -13,7 +13,8 @@ struct Context {
   MPI_Comm comm = PETSC_COMM_WORLD;
   int rank = 0, size = 1;
   std::vector<std::string> owned;  // option prefixes this command reads
-  bool help = false;               // -help: read and print options, then stop
+  bool help = false;               // read (-help: and print) the options, then stop: -help and -dry_run
+  bool dry_run = false;            // -dry_run: as help, but every option is judged; main lists them
 
   // Output paths from -output / -csv (defaults: out/<case stem>_<command>.h5, no CSV).
   std::string output_path;

@@ -1,6 +1,8 @@
 // stripes <command> <case.yaml> [-option value ...]
 // The front end only dispatches: it loads the case into the options database, runs the command and
 // turns errors into one line and an exit status (2: bad input, 3: no solution for this input).
+#include <petscsnes.h>
+#include <slepceps.h>
 #include <slepcsys.h>
 
 #include <cctype>
@@ -34,11 +36,46 @@ void usage(std::FILE* out) {
   std::fprintf(out, "stripes %s (%s): linear stability of longitudinal stripes in dense granular flow\n\n",
                stripes::version(), stripes::git_revision());
   std::fprintf(out, "usage: stripes <command> <case.yaml> [-option value ...]\n");
-  std::fprintf(out, "       stripes <command> -help      lists the command's options, units and defaults\n\n");
+  std::fprintf(out, "       stripes <command> [<case.yaml>] -help   the command's options: units, defaults, values\n");
+  std::fprintf(out, "       stripes <command> [<case.yaml>] -help petsc   the same, then PETSc's own options\n");
+  std::fprintf(out, "       stripes <command> <case.yaml> -dry_run   every option's value and source; no work\n\n");
   std::fprintf(out, "commands:\n");
   for (const Command* c : registry()) std::fprintf(out, "  %-18s %s\n", c->name.c_str(), c->summary.c_str());
-  std::fprintf(out, "\nExit status: 0 success, 2 bad input, 3 no solution exists for this input.\n");
+  std::fprintf(out, "\nValues: case file < $PETSC_OPTIONS < command line; PETSc's .petscrc files are not read.\n");
+  std::fprintf(out, "Exit status: 0 success, 2 bad input, 3 no solution exists for this input.\n");
 }
+
+// Commands named "<group> <sub>" (dem base, bench accuracy, ...) form a group.
+std::vector<const Command*> group_members(const std::string& group) {
+  std::vector<const Command*> m;
+  for (const Command* c : registry())
+    if (c->name.rfind(group + " ", 0) == 0) m.push_back(c);
+  return m;
+}
+
+void group_usage(std::FILE* out, const std::string& group) {
+  std::fprintf(out, "usage: stripes %s <subcommand> <case.yaml> [-option value ...]\n\nsubcommands:\n", group.c_str());
+  for (const Command* c : group_members(group)) std::fprintf(out, "  %-18s %s\n", c->name.c_str(), c->summary.c_str());
+}
+
+// `-help petsc`: after ours, the options of the PETSc/SLEPc solvers a command may set up (their
+// keys take the command's prefix, e.g. -base_snes_rtol), printed by PETSc itself.
+void print_petsc_help(MPI_Comm comm) {
+  PetscOptionsSetValue(nullptr, "-help", nullptr);
+  PetscPrintf(comm, "\nPETSc and SLEPc solver options (prefix them as docs/cli.md says):\n");
+  SNES snes;
+  if (!SNESCreate(comm, &snes)) {
+    SNESSetFromOptions(snes);
+    SNESDestroy(&snes);
+  }
+  EPS eps;
+  if (!EPSCreate(comm, &eps)) {
+    EPSSetFromOptions(eps);
+    EPSDestroy(&eps);
+  }
+}
+
+bool is_help_word(const std::string& a) { return a == "--help" || a == "-h" || a == "-help" || a == "help"; }
 
 const Command* find_command(int argc, char** argv, int* consumed) {
   if (argc > 2) {
@@ -95,7 +132,7 @@ int main(int argc, char** argv) {
     return stripes::io::kExitInput;
   }
   const std::string first = argv[1];
-  if (first == "--help" || first == "-h" || first == "-help" || first == "help") {
+  if (is_help_word(first)) {
     usage(stdout);
     return 0;
   }
@@ -105,6 +142,21 @@ int main(int argc, char** argv) {
   }
   int consumed = 0;
   const Command* cmd = find_command(argc, argv, &consumed);
+  if (!cmd && !group_members(first).empty()) {
+    if (argc > 2 && is_help_word(argv[2])) {
+      group_usage(stdout, first);
+      return 0;
+    }
+    if (argc > 2) {
+      std::string list;
+      for (const Command* c : group_members(first)) list += (list.empty() ? "" : ", ") + c->name.substr(first.size() + 1);
+      std::fprintf(stderr, "stripes: error: unknown subcommand '%s %s'; `stripes %s` has: %s\n", argv[1], argv[2],
+                   argv[1], list.c_str());
+    } else {
+      group_usage(stderr, first);
+    }
+    return stripes::io::kExitInput;
+  }
   if (!cmd) {
     std::fprintf(stderr, "stripes: error: unknown command '%s'; `stripes --help` lists the commands\n", argv[1]);
     return stripes::io::kExitInput;
@@ -112,28 +164,42 @@ int main(int argc, char** argv) {
   int next = 1 + consumed;
   std::string case_file;
   if (next < argc && argv[next][0] != '-') case_file = argv[next++];
+  // Ours, not PETSc's: -help (also --help, -h; `-help petsc` adds PETSc's own text) and -dry_run.
+  bool help = false, help_petsc = false, dry_run = false;
+  std::vector<char*> rest;
+  for (int i = next; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h" || a == "-help") {
+      help = true;
+      if (i + 1 < argc && std::string(argv[i + 1]) == "petsc") help_petsc = true, ++i;
+    } else if (a == "-dry_run") {
+      dry_run = true;
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
   // After the case file only options, each with at most one value: a stray word (a second case
   // file, `-flow_theta 30 35`) would otherwise be ignored silently.
   {
     auto is_option = [](const char* a) { return a[0] == '-' && std::isalpha(static_cast<unsigned char>(a[1])); };
-    for (int i = next; i < argc; ++i) {
-      if (is_option(argv[i])) {
-        if (i + 1 < argc && !is_option(argv[i + 1])) ++i;
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+      if (is_option(rest[i])) {
+        if (i + 1 < rest.size() && !is_option(rest[i + 1])) ++i;
         continue;
       }
       std::fprintf(stderr, "stripes: error: unexpected argument '%s' (after the case file only -option [value] pairs)\n",
-                   argv[i]);
+                   rest[i]);
       return stripes::io::kExitInput;
     }
   }
 
-  std::vector<char*> pargv = {argv[0]};
-  for (int i = next; i < argc; ++i) pargv.push_back(argv[i]);
+  std::vector<char*> pargv = {argv[0], const_cast<char*>(stripes::io::skip_petsc_option_files())};
+  pargv.insert(pargv.end(), rest.begin(), rest.end());
   pargv.push_back(nullptr);
   int pargc = static_cast<int>(pargv.size()) - 1;
   char** pa = pargv.data();
-  const std::string help = "stripes " + cmd->name + ": " + cmd->summary + "\n";
-  if (SlepcInitialize(&pargc, &pa, nullptr, help.c_str())) return 1;
+  const std::string help_text = "stripes " + cmd->name + ": " + cmd->summary + "\n";
+  if (SlepcInitialize(&pargc, &pa, nullptr, help_text.c_str())) return 1;
 
   stripes::apps::Context ctx;
   ctx.command = cmd->name;
@@ -143,17 +209,21 @@ int main(int argc, char** argv) {
   ctx.owned.push_back("csv");
   MPI_Comm_rank(ctx.comm, &ctx.rank);
   MPI_Comm_size(ctx.comm, &ctx.size);
-  ctx.help = stripes::io::help_requested();
+  stripes::io::set_help_requested(help);
+  ctx.help = help || dry_run;
+  ctx.dry_run = dry_run && !help;
+  if (help && ctx.rank == 0)
+    std::printf("stripes %s: %s\nusage: stripes %s <case.yaml> [-option value ...]   (docs/cli.md)\n", cmd->name.c_str(),
+                cmd->summary.c_str(), cmd->name.c_str());
 
   int rc = 0;
   std::array<Stamp, 2> before{};
   bool started = false;  // outputs are only ever removed after the command itself ran
   try {
-    if (!case_file.empty())
-      stripes::io::load_case(case_file, &pargc, &pa);
-    else if (!ctx.help)
+    if (case_file.empty() && !help)
       throw stripes::io::InputError("no case file given; usage: stripes " + cmd->name +
                                     " <case.yaml> [-option value ...]");
+    stripes::io::load_case(case_file, &pargc, &pa);
     {
       stripes::io::Options o(ctx.comm, "", "Output");
       ctx.output_path = o.string("-output", "HDF5 result file", default_output(case_file, cmd->name));
@@ -172,13 +242,19 @@ int main(int argc, char** argv) {
       if (same(ctx.csv_path, ctx.output_path))
         throw stripes::io::InputError("option -csv: value '" + ctx.csv_path + "' is also the -output file; expected another path");
     }
-    if (!ctx.help) {
+    if (!ctx.help) {  // a dry run writes nothing, not even a folder
       check_writable("-output", ctx.output_path);
       check_writable("-csv", ctx.csv_path);
     }
     before = {stamp(ctx.output_path), stamp(ctx.csv_path)};
     started = true;
     rc = cmd->run(ctx);
+    if (rc == 0 && help_petsc) print_petsc_help(ctx.comm);
+    if (rc == 0 && ctx.dry_run && ctx.rank == 0) {
+      ctx.check_options(true);
+      std::printf("resolved case of `stripes %s%s%s` (nothing computed, nothing written):\n%s", cmd->name.c_str(),
+                  case_file.empty() ? "" : " ", case_file.c_str(), stripes::io::resolved_options().c_str());
+    }
   } catch (const stripes::io::InputError& e) {
     if (ctx.rank == 0) std::fprintf(stderr, "stripes: error: %s\n", e.what());
     rc = stripes::io::kExitInput;

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "stripes/io/case.hpp"
+
 namespace stripes {
 const char* version();
 const char* git_revision();
@@ -239,6 +241,7 @@ void write_provenance(H5File& f, const Provenance& p) {
     f.attr("/", "options", std::string(all));
     PetscFree(all);
   }
+  f.attr("/", "option_sources", option_sources());  // which layer set each value (docs/cli.md)
   f.attr("/", "units", std::string("nondimensional: lengths in d, times in sqrt(d/g), stresses in rho_s g d"));
 }
 
