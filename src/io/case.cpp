@@ -220,7 +220,7 @@ void refuse_side_doors(const std::vector<std::pair<std::string, std::string>>& o
   for (const auto& [name, value] : opts)
     if (is_side_door(name))
       throw InputError("option -" + name + " (" + where +
-                       ") is not accepted: values come from the case file, PETSC_OPTIONS and the command line only");
+                       ") is not accepted: values come from the case file, the environment and the command line only");
 }
 
 }  // namespace
@@ -255,15 +255,26 @@ void load_case(const std::string& path, int* argc, char*** argv) {
   refuse_side_doors(cli, "on the command line");
 
   if (!path.empty()) {
+    PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
     for (const CaseEntry& e : parse_case(path)) {
-      if (PetscOptionsSetValue(nullptr, ("-" + e.option).c_str(), e.value.c_str()))
-        throw InputError("case file '" + path + "' line " + std::to_string(e.line) + ": cannot set -" + e.option);
+      if (PetscOptionsSetValue(nullptr, ("-" + e.option).c_str(), e.value.c_str())) {
+        PetscPopErrorHandler();
+        throw InputError("case file '" + path + "' line " + std::to_string(e.line) + ": cannot set -" + e.option +
+                         ": PETSc's options database holds at most 512 options in all (PETSc 3.18); this is option " +
+                         std::to_string(sources().size() + 1) + " of the case file");
+      }
       record(e.option, e.value, "case file '" + path + "' line " + std::to_string(e.line));
     }
+    PetscPopErrorHandler();
   }
   // The environment, then the command line, have the last word (PETSc re-reads both here; its
   // option files stay skipped).
-  if (PetscOptionsInsert(nullptr, argc, argv, nullptr)) throw InputError("cannot re-read the command line options");
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  const PetscErrorCode ierr = PetscOptionsInsert(nullptr, argc, argv, nullptr);
+  PetscPopErrorHandler();
+  if (ierr)
+    throw InputError("cannot insert the PETSC_OPTIONS and command-line options (PETSc's database holds at most 512 "
+                     "options in all)");
   for (const auto& [name, value] : env) record(name, value, "environment PETSC_OPTIONS");
   for (const auto& [name, value] : cli)
     if (name != std::string(skip_petsc_option_files()).substr(1)) record(name, value, "command line");
