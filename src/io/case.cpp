@@ -249,7 +249,12 @@ void load_case(const std::string& path, int* argc, char*** argv) {
                      "file); put its values in the case file, PETSC_OPTIONS or on the command line");
   const auto env = option_pairs(words(std::getenv("PETSC_OPTIONS")));
   std::vector<std::string> args;
-  for (int i = 1; i < *argc; ++i) args.emplace_back((*argv)[i]);
+  std::vector<char*> user_args;  // the command line without the word the front end added
+  for (int i = 1; i < *argc; ++i)
+    if (std::string((*argv)[i]) != skip_petsc_option_files()) {
+      args.emplace_back((*argv)[i]);
+      user_args.push_back((*argv)[i]);
+    }
   const auto cli = option_pairs(args);
   refuse_side_doors(env, "in PETSC_OPTIONS");
   refuse_side_doors(cli, "on the command line");
@@ -267,17 +272,19 @@ void load_case(const std::string& path, int* argc, char*** argv) {
     }
     PetscPopErrorHandler();
   }
-  // The environment, then the command line, have the last word (PETSc re-reads both here; its
-  // option files stay skipped).
+  // The environment, then the command line, have the last word. Not PetscOptionsInsert again:
+  // in PETSc 3.18 a second pass over arguments holding a "precedent" option (-skip_petscrc, -help)
+  // marks an unrelated option as used (index argc), which hid a misspelt -eps_* from our check.
   PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
-  const PetscErrorCode ierr = PetscOptionsInsert(nullptr, argc, argv, nullptr);
+  PetscErrorCode ierr = 0;
+  if (const char* e = std::getenv("PETSC_OPTIONS"); e && *e) ierr = PetscOptionsInsertString(nullptr, e);
+  if (!ierr) ierr = PetscOptionsInsertArgs(nullptr, static_cast<int>(user_args.size()), user_args.data());
   PetscPopErrorHandler();
   if (ierr)
     throw InputError("cannot insert the PETSC_OPTIONS and command-line options (PETSc's database holds at most 512 "
                      "options in all)");
   for (const auto& [name, value] : env) record(name, value, "environment PETSC_OPTIONS");
-  for (const auto& [name, value] : cli)
-    if (name != std::string(skip_petsc_option_files()).substr(1)) record(name, value, "command line");
+  for (const auto& [name, value] : cli) record(name, value, "command line");
 }
 
 std::string option_source(const std::string& name) {

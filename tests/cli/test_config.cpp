@@ -116,6 +116,9 @@ TEST(Config, BadValues) {
       {"dispersion " + jop + " -dispersion_auto yes", "", {"-dispersion_auto", "not a boolean"}},
       {"base " + jop + " -options_file /dev/null", "", {"-options_file", "not accepted"}},
       {"dem frob " + jop, "", {"unknown subcommand 'dem frob'", "base, run"}},
+      // An unknown key is found wherever it stands (a PETSc 3.18 quirk once hid one, see case.cpp).
+      {"base " + jop + " -column_degreee 3", "", {"-column_degreee"}},
+      {"base " + jop + " -flow_theta 26 -base_brnch x", "", {"-base_brnch"}},
   });
 }
 
