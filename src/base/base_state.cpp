@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "stripes/io/error.hpp"
+#include "stripes/io/petsc.hpp"
 #include "stripes/rheology/wellposed.hpp"
 
 namespace stripes::base {
@@ -161,9 +162,7 @@ PetscErrorCode converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snor
   PetscFunctionReturn(0);
 }
 
-void check(PetscErrorCode ierr, const char* what) {
-  if (ierr) throw std::runtime_error(std::string("base state: PETSc error in ") + what);
-}
+using io::petsc_check;
 
 }  // namespace
 
@@ -259,60 +258,56 @@ Result solve(const model::ColumnModel& m, const Eigen::VectorXd& guess, const st
     ctx.phi_lo = std::max(0.0, std::min(a, b));
     ctx.phi_hi = std::max(a, b);
   }
-  SNES snes;
-  Vec x, r;
-  Mat J;
+  io::Owned<SNES, SNESDestroy> snes;
+  io::Owned<Vec, VecDestroy> x, r;
+  io::Owned<Mat, MatDestroy> J;
   SNESLineSearch ls;
-  check(SNESCreate(PETSC_COMM_SELF, &snes), "SNESCreate");
-  check(SNESSetOptionsPrefix(snes, prefix.c_str()), "prefix");
-  check(VecCreateSeq(PETSC_COMM_SELF, n, &x), "VecCreate");
-  check(VecDuplicate(x, &r), "VecDuplicate");
-  check(MatCreateSeqDense(PETSC_COMM_SELF, n, n, nullptr, &J), "MatCreate");
-  check(SNESSetFunction(snes, r, form_function, &ctx), "SNESSetFunction");
-  check(SNESSetJacobian(snes, J, J, form_jacobian, &ctx), "SNESSetJacobian");
+  petsc_check(SNESCreate(PETSC_COMM_SELF, snes.out()), "SNESCreate");
+  petsc_check(SNESSetOptionsPrefix(snes, prefix.c_str()), "prefix");
+  petsc_check(VecCreateSeq(PETSC_COMM_SELF, n, x.out()), "VecCreate");
+  petsc_check(VecDuplicate(x, r.out()), "VecDuplicate");
+  petsc_check(MatCreateSeqDense(PETSC_COMM_SELF, n, n, nullptr, J.out()), "MatCreate");
+  petsc_check(SNESSetFunction(snes, r, form_function, &ctx), "SNESSetFunction");
+  petsc_check(SNESSetJacobian(snes, J, J, form_jacobian, &ctx), "SNESSetJacobian");
   // The sqrt map puts O(n²/h) entries into the surface rows, so the round-off floor of |F| grows with
   // the degree and no fixed |F| tolerance fits all degrees. Newton converges quadratically: once a
   // full step is below 1e-9 of the solution, the remaining error is at round-off (stol).
-  check(SNESSetTolerances(snes, 0.0, 0.0, 1e-9, 50, 1000), "SNESSetTolerances");
-  check(SNESSetConvergenceTest(snes, converged, &ctx, nullptr), "SNESSetConvergenceTest");
+  petsc_check(SNESSetTolerances(snes, 0.0, 0.0, 1e-9, 50, 1000), "SNESSetTolerances");
+  petsc_check(SNESSetConvergenceTest(snes, converged, &ctx, nullptr), "SNESSetConvergenceTest");
   KSP ksp;
   PC pc;
-  check(SNESGetKSP(snes, &ksp), "SNESGetKSP");
-  check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
-  check(KSPGetPC(ksp, &pc), "KSPGetPC");
-  check(PCSetType(pc, PCLU), "PCSetType");
-  check(SNESSetFromOptions(snes), "SNESSetFromOptions");
-  check(SNESGetLineSearch(snes, &ls), "SNESGetLineSearch");
-  check(SNESLineSearchSetPreCheck(ls, pre_check, &ctx), "SNESLineSearchSetPreCheck");
+  petsc_check(SNESGetKSP(snes, &ksp), "SNESGetKSP");
+  petsc_check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
+  petsc_check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  petsc_check(PCSetType(pc, PCLU), "PCSetType");
+  petsc_check(SNESSetFromOptions(snes), "SNESSetFromOptions");
+  petsc_check(SNESGetLineSearch(snes, &ls), "SNESGetLineSearch");
+  petsc_check(SNESLineSearchSetPreCheck(ls, pre_check, &ctx), "SNESLineSearchSetPreCheck");
   PetscScalar* xa;
-  check(VecGetArray(x, &xa), "VecGetArray");
+  petsc_check(VecGetArray(x, &xa), "VecGetArray");
   for (PetscInt i = 0; i < n; ++i) xa[i] = guess(i);
-  check(VecRestoreArray(x, &xa), "VecRestoreArray");
+  petsc_check(VecRestoreArray(x, &xa), "VecRestoreArray");
   // A failure inside the solve is reported as a Newton failure, in one line, not as a traceback.
-  check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
+  petsc_check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
   const PetscErrorCode ierr = SNESSolve(snes, nullptr, x);
-  check(PetscPopErrorHandler(), "PetscPopErrorHandler");
+  petsc_check(PetscPopErrorHandler(), "PetscPopErrorHandler");
 
   Result res;
   SNESConvergedReason reason = SNES_DIVERGED_INNER;
   PetscReal fnorm = NAN;
   if (!ierr) {
-    check(SNESGetConvergedReason(snes, &reason), "reason");
-    check(SNESGetFunctionNorm(snes, &fnorm), "fnorm");
+    petsc_check(SNESGetConvergedReason(snes, &reason), "reason");
+    petsc_check(SNESGetFunctionNorm(snes, &fnorm), "fnorm");
   }
-  check(SNESGetIterationNumber(snes, &res.iterations), "its");
+  petsc_check(SNESGetIterationNumber(snes, &res.iterations), "its");
   res.residual_norm = fnorm;
   res.reason = ctx.at_floor ? "CONVERGED_TO_ROUNDOFF_FLOOR" : ctx.stalled ? "STALLED_AT_ROUNDOFF_FLOOR" : SNESConvergedReasons[reason];
   res.accuracy = ctx.at_floor ? ctx.floor : ctx.newton_step;
   res.q.resize(n);
   const PetscScalar* ca;
-  check(VecGetArrayRead(x, &ca), "VecGetArrayRead");
+  petsc_check(VecGetArrayRead(x, &ca), "VecGetArrayRead");
   for (PetscInt i = 0; i < n; ++i) res.q(i) = ca[i];
-  check(VecRestoreArrayRead(x, &ca), "VecRestoreArrayRead");
-  MatDestroy(&J);
-  VecDestroy(&x);
-  VecDestroy(&r);
-  SNESDestroy(&snes);
+  petsc_check(VecRestoreArrayRead(x, &ca), "VecRestoreArrayRead");
   if (ierr) {
     const char* text = nullptr;
     PetscErrorMessage(ierr, &text, nullptr);

@@ -19,6 +19,13 @@ class NoSolution : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An internal failure: a library or the system failed where the input was fine (a PETSc/HDF5 error
+// that is not about the input, a full disk, no memory): exit status 4.
+class InternalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A number as it appears in a message (significant digits, no trailing zeros).
 inline std::string format_number(double x, int digits) {
   std::ostringstream s;
@@ -29,5 +36,6 @@ inline std::string format_number(double x, int digits) {
 
 inline constexpr int kExitInput = 2;
 inline constexpr int kExitNoSolution = 3;
+inline constexpr int kExitInternal = 4;
 
 }  // namespace stripes::io
