@@ -1,6 +1,7 @@
 // stripes <command> <case.yaml> [-option value ...]
 // The front end only dispatches: it loads the case into the options database, runs the command and
-// turns errors into one line and an exit status (2: bad input, 3: no solution for this input).
+// turns errors into one line and an exit status (2: bad input, 3: no solution for this input, 4: an
+// internal failure: a library or the system failed).
 #include <slepcsys.h>
 
 #include <cctype>
@@ -12,13 +13,17 @@
 #include <array>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
 #include "stripes/io/case.hpp"
 #include "stripes/io/error.hpp"
+#include "stripes/io/files.hpp"
 #include "stripes/io/options.hpp"
+#include "stripes/io/petsc.hpp"
+#include "stripes/io/signals.hpp"
 
 namespace stripes {
 const char* version();
@@ -37,7 +42,7 @@ void usage(std::FILE* out) {
   std::fprintf(out, "       stripes <command> -help      lists the command's options, units and defaults\n\n");
   std::fprintf(out, "commands:\n");
   for (const Command* c : registry()) std::fprintf(out, "  %-18s %s\n", c->name.c_str(), c->summary.c_str());
-  std::fprintf(out, "\nExit status: 0 success, 2 bad input, 3 no solution exists for this input.\n");
+  std::fprintf(out, "\nExit status: 0 success, 2 bad input, 3 no solution exists for this input, 4 internal failure.\n");
 }
 
 const Command* find_command(int argc, char** argv, int* consumed) {
@@ -67,9 +72,10 @@ Stamp stamp(const std::string& path) {
   return {true, std::filesystem::last_write_time(path, ec)};
 }
 
-// An output path must be writable before any work is done: not a directory, and its folder (made
-// if missing) must accept a new file (checked by creating and removing one).
-void check_writable(const std::string& key, const std::string& path) {
+// An output path must be writable before any work is done: not a directory, and its folder must
+// exist (a mistyped folder is refused rather than created; only the default out/ is made) and
+// accept a new file (checked by creating and removing one).
+void check_writable(const std::string& key, const std::string& path, bool is_default) {
   namespace fs = std::filesystem;
   if (path.empty()) return;
   std::error_code ec;
@@ -77,7 +83,10 @@ void check_writable(const std::string& key, const std::string& path) {
     throw stripes::io::InputError("option " + key + ": value '" + path + "' is a directory; expected a file path");
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
-  fs::create_directories(dir, ec);
+  if (is_default) fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec))
+    throw stripes::io::InputError("option " + key + ": value '" + path + "': folder '" + dir.string() +
+                                  "' does not exist; expected a path in an existing folder");
   const fs::path probe = dir / (".stripes-probe-" + std::to_string(::getpid()));
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
   if (fd < 0)
@@ -133,7 +142,9 @@ int main(int argc, char** argv) {
   int pargc = static_cast<int>(pargv.size()) - 1;
   char** pa = pargv.data();
   const std::string help = "stripes " + cmd->name + ": " + cmd->summary + "\n";
-  if (SlepcInitialize(&pargc, &pa, nullptr, help.c_str())) return 1;
+  if (SlepcInitialize(&pargc, &pa, nullptr, help.c_str())) return stripes::io::kExitInternal;
+  stripes::io::install_petsc_error_handler();
+  stripes::io::install_signal_handlers();
 
   stripes::apps::Context ctx;
   ctx.command = cmd->name;
@@ -148,6 +159,7 @@ int main(int argc, char** argv) {
   int rc = 0;
   std::array<Stamp, 2> before{};
   bool started = false;  // outputs are only ever removed after the command itself ran
+  std::unique_ptr<stripes::io::OutputLock> locks[2];
   try {
     if (!case_file.empty())
       stripes::io::load_case(case_file, &pargc, &pa);
@@ -173,21 +185,38 @@ int main(int argc, char** argv) {
         throw stripes::io::InputError("option -csv: value '" + ctx.csv_path + "' is also the -output file; expected another path");
     }
     if (!ctx.help) {
-      check_writable("-output", ctx.output_path);
-      check_writable("-csv", ctx.csv_path);
+      check_writable("-output", ctx.output_path, ctx.output_path == default_output(case_file, cmd->name));
+      check_writable("-csv", ctx.csv_path, false);
+      // one run per output: a second is refused at once instead of racing for the same files
+      if (ctx.rank == 0)
+        for (int i = 0; i < 2; ++i) {
+          const std::string& p = i == 0 ? ctx.output_path : ctx.csv_path;
+          if (!p.empty()) locks[i] = std::make_unique<stripes::io::OutputLock>(p);
+        }
     }
     before = {stamp(ctx.output_path), stamp(ctx.csv_path)};
     started = true;
     rc = cmd->run(ctx);
+    // the report on stdout is an output too: a full disk there fails the run (a closed pipe does not)
+    const std::string lost = ctx.rank == 0 ? stripes::io::stdout_failure() : "";
+    if (!lost.empty()) throw stripes::io::InternalError("cannot write the standard output (" + lost + ")");
   } catch (const stripes::io::InputError& e) {
     if (ctx.rank == 0) std::fprintf(stderr, "stripes: error: %s\n", e.what());
     rc = stripes::io::kExitInput;
   } catch (const stripes::io::NoSolution& e) {
     if (ctx.rank == 0) std::fprintf(stderr, "stripes: %s\n", e.what());
     rc = stripes::io::kExitNoSolution;
+  } catch (const std::domain_error& e) {
+    // a law evaluated outside its domain (a table past its end) where no check came first: the
+    // input does not cover what it asks for
+    if (ctx.rank == 0) std::fprintf(stderr, "stripes: error: %s\n", e.what());
+    rc = stripes::io::kExitInput;
+  } catch (const std::bad_alloc&) {
+    if (ctx.rank == 0) std::fprintf(stderr, "stripes: error: out of memory\n");
+    rc = stripes::io::kExitInternal;
   } catch (const std::exception& e) {
     if (ctx.rank == 0) std::fprintf(stderr, "stripes: error: %s\n", e.what());
-    rc = 1;
+    rc = stripes::io::kExitInternal;
   }
   // A failed run leaves none of the outputs it wrote (`dem run` excepted: what a stopped or
   // exploded run wrote is its diagnosis, and its checkpoint is what resumes it).
@@ -199,6 +228,14 @@ int main(int argc, char** argv) {
         std::filesystem::remove(paths[i], ec);
       }
   }
+  locks[0].reset(), locks[1].reset();
   SlepcFinalize();
+  if (ctx.rank == 0) {
+    const std::string lost = stripes::io::stdout_failure();  // what PETSc printed at the end (-log_view)
+    if (!lost.empty() && rc == 0) {
+      std::fprintf(stderr, "stripes: error: cannot write the standard output (%s)\n", lost.c_str());
+      rc = stripes::io::kExitInternal;
+    }
+  }
   return rc;
 }

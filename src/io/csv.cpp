@@ -4,13 +4,17 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "stripes/io/error.hpp"
+#include "stripes/io/files.hpp"
+#include "stripes/io/signals.hpp"
+
 namespace stripes::io {
 
-Csv::Csv(const std::string& path, const std::vector<std::string>& header) : path_(path), tmp_(path + ".tmp") {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+Csv::Csv(const std::string& path, const std::vector<std::string>& header)
+    : path_(path), tmp_(temporary_name(path)) {
   out_.open(tmp_);
-  if (!out_) throw std::runtime_error("cannot create CSV file '" + tmp_ + "'");
+  if (!out_) throw InternalError("cannot create CSV file '" + tmp_ + "'");
+  cleanup_ = remove_on_signal(tmp_);
   for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
   out_ << "\n";
   out_.precision(15);
@@ -21,6 +25,7 @@ Csv::~Csv() {
     out_.close();
     std::remove(tmp_.c_str());
   }
+  forget_on_signal(cleanup_);
 }
 
 void Csv::row(const std::vector<double>& values) { row(values, {}); }
@@ -33,7 +38,8 @@ void Csv::row(const std::vector<double>& values, const std::vector<std::string>&
 
 void Csv::commit() {
   out_.close();
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw std::runtime_error("cannot write CSV file '" + path_ + "'");
+  if (out_.fail()) throw InternalError("cannot write CSV file '" + tmp_ + "'");
+  commit_file(tmp_, path_);
   committed_ = true;
 }
 

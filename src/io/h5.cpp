@@ -2,10 +2,15 @@
 
 #include <petscsys.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <stdexcept>
+
+#include "stripes/io/error.hpp"
+#include "stripes/io/files.hpp"
+#include "stripes/io/signals.hpp"
 
 namespace stripes {
 const char* version();
@@ -15,12 +20,40 @@ const char* git_revision();
 namespace stripes::io {
 namespace {
 
+// What HDF5 said, innermost first ("" when its error stack is empty).
+std::string h5_reason() {
+  std::string out;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned, const H5E_error2_t* e, void* p) -> herr_t {
+        auto& o = *static_cast<std::string*>(p);
+        if (e->desc && *e->desc && o.size() < 300) o += (o.empty() ? "" : "; ") + std::string(e->desc);
+        return 0;
+      },
+      &out);
+  return out;
+}
+
 void h5check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
+  if (status < 0) throw InternalError("HDF5: " + what + " failed");
 }
 hid_t h5id(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5: " + what + " failed");
+  if (id < 0) throw InternalError("HDF5: " + what + " failed");
   return id;
+}
+
+// Datasets are chunked so that each chunk carries a Fletcher32 checksum, verified whenever it is
+// read: a flipped bit in a result or a checkpoint is an error, not a number. Chunks of about 1 MiB
+// (whole rows).
+hid_t checksummed(int rank, const hsize_t* dims, std::size_t elem_size) {
+  hid_t dcpl = h5id(H5Pcreate(H5P_DATASET_CREATE), "dataset properties");
+  if (dims[0] == 0 || (rank == 2 && dims[1] == 0)) return dcpl;  // nothing to protect (and no chunk fits)
+  hsize_t chunk[2] = {dims[0], rank == 2 ? dims[1] : 1};
+  const hsize_t row = (rank == 2 ? dims[1] : 1) * elem_size;
+  chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], (1u << 20) / std::max<hsize_t>(row, 1)));
+  h5check(H5Pset_chunk(dcpl, rank, chunk), "chunk");
+  h5check(H5Pset_fletcher32(dcpl), "Fletcher32 checksum");
+  return dcpl;
 }
 
 }  // namespace
@@ -28,20 +61,31 @@ hid_t h5id(hid_t id, const std::string& what) {
 H5File::H5File(const std::string& path, Mode mode) : path_(path), mode_(mode) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by the checks below
   if (mode == Mode::create) {
-    tmp_ = path + ".tmp";
-    const auto parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent);
-    file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error("cannot create output file '" + tmp_ + "'");
+    tmp_ = temporary_name(path);
+    // The 1.8 file format and later carry checksums of the file's metadata (superblock, object
+    // headers) too; every HDF5 since 2008 and h5py read it.
+    hid_t fapl = h5id(H5Pcreate(H5P_FILE_ACCESS), "file properties");
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
+    if (file_ < 0) throw InternalError("cannot create output file '" + tmp_ + "'");
+    cleanup_ = remove_on_signal(tmp_);
   } else {
     file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error("cannot open HDF5 file '" + path + "'");
+    if (file_ < 0) {
+      std::error_code ec;
+      if (!std::filesystem::exists(path, ec)) throw InputError("file '" + path + "' does not exist");
+      if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path + "' is a directory, not an HDF5 file");
+      if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError("'" + path + "' is not an HDF5 file (or is damaged at its start)");
+      throw InputError("HDF5 file '" + path + "' is damaged and cannot be opened (" + h5_reason() + ")");
+    }
   }
 }
 
 H5File::~H5File() {
   if (file_ >= 0) H5Fclose(file_);
   if (mode_ == Mode::create && !committed_) std::remove(tmp_.c_str());
+  forget_on_signal(cleanup_);
 }
 
 void H5File::group(const std::string& path) {
@@ -68,8 +112,10 @@ void H5File::write(const std::string& path, const std::vector<double>& data, con
   const int rank = rows ? 2 : 1;
   if (rows && rows * cols != data.size()) throw std::logic_error("H5File::write: shape mismatch for " + path);
   hid_t space = h5id(H5Screate_simple(rank, dims, nullptr), "dataspace");
-  hid_t ds = h5id(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  hid_t dcpl = checksummed(rank, dims, sizeof(double));
+  hid_t ds = h5id(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                   "create dataset " + path);
+  H5Pclose(dcpl);
   if (!data.empty()) h5check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
   H5Dclose(ds);
   H5Sclose(space);
@@ -82,8 +128,10 @@ void H5File::write(const std::string& path, const std::vector<long long>& data, 
   ensure_parent(*this, path);
   hsize_t dims[1] = {data.size()};
   hid_t space = h5id(H5Screate_simple(1, dims, nullptr), "dataspace");
-  hid_t ds = h5id(H5Dcreate2(file_, path.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  hid_t dcpl = checksummed(1, dims, sizeof(long long));
+  hid_t ds = h5id(H5Dcreate2(file_, path.c_str(), H5T_STD_I64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
                   "create dataset " + path);
+  H5Pclose(dcpl);
   if (!data.empty())
     h5check(H5Dwrite(ds, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + path);
   H5Dclose(ds);
@@ -93,7 +141,16 @@ void H5File::write(const std::string& path, const std::vector<long long>& data, 
 }
 
 hid_t H5File::open_obj(const std::string& obj) const {
-  return h5id(H5Oopen(file_, obj.c_str(), H5P_DEFAULT), "open " + obj);
+  const hid_t o = H5Oopen(file_, obj.c_str(), H5P_DEFAULT);
+  if (o < 0 && mode_ == Mode::read) throw_unreadable(obj, h5_reason());
+  return h5id(o, "open " + obj);
+}
+
+void H5File::throw_unreadable(const std::string& obj, const std::string& why) const {
+  if (why.find("checksum") != std::string::npos)
+    throw InputError("HDF5 file '" + path_ + "' is corrupt: " + obj + " does not match its checksum");
+  if (!exists(obj)) throw InputError("HDF5 file '" + path_ + "' has no " + obj);
+  throw InputError("HDF5 file '" + path_ + "': cannot read " + obj + " (" + (why.empty() ? "damaged" : why) + ")");
 }
 
 // Opens `obj` and removes an attribute `name` it already has, so that attributes can be rewritten.
@@ -131,7 +188,8 @@ void H5File::attr(const std::string& obj, const std::string& name, long long val
 }
 
 std::vector<std::size_t> H5File::shape(const std::string& path) const {
-  hid_t ds = h5id(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open dataset " + path);
+  const hid_t ds = H5Dopen2(file_, path.c_str(), H5P_DEFAULT);
+  if (ds < 0) throw_unreadable(path, h5_reason());
   hid_t space = H5Dget_space(ds);
   const int rank = H5Sget_simple_extent_ndims(space);
   std::vector<hsize_t> dims(rank > 0 ? rank : 0);
@@ -145,9 +203,12 @@ std::vector<double> H5File::read_doubles(const std::string& path) const {
   std::size_t n = 1;
   for (auto d : shape(path)) n *= d;
   std::vector<double> out(n);
-  hid_t ds = h5id(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open dataset " + path);
-  if (n) h5check(H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + path);
+  const hid_t ds = H5Dopen2(file_, path.c_str(), H5P_DEFAULT);
+  if (ds < 0) throw_unreadable(path, h5_reason());
+  const herr_t rc = n ? H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
+  const std::string why = rc < 0 ? h5_reason() : "";
   H5Dclose(ds);
+  if (rc < 0) throw_unreadable(path, why);
   return out;
 }
 
@@ -155,15 +216,23 @@ std::vector<long long> H5File::read_integers(const std::string& path) const {
   std::size_t n = 1;
   for (auto d : shape(path)) n *= d;
   std::vector<long long> out(n);
-  hid_t ds = h5id(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), "open dataset " + path);
-  if (n) h5check(H5Dread(ds, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + path);
+  const hid_t ds = H5Dopen2(file_, path.c_str(), H5P_DEFAULT);
+  if (ds < 0) throw_unreadable(path, h5_reason());
+  const herr_t rc = n ? H5Dread(ds, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
+  const std::string why = rc < 0 ? h5_reason() : "";
   H5Dclose(ds);
+  if (rc < 0) throw_unreadable(path, why);
   return out;
 }
 
 std::string H5File::read_attr_string(const std::string& obj, const std::string& name) const {
   hid_t o = open_obj(obj);
-  hid_t a = h5id(H5Aopen(o, name.c_str(), H5P_DEFAULT), "open attribute " + name);
+  const hid_t a = H5Aopen(o, name.c_str(), H5P_DEFAULT);
+  if (a < 0) {
+    const std::string why = h5_reason();
+    H5Oclose(o);
+    throw_unreadable(obj + " attribute " + name, why);
+  }
   hid_t type = H5Aget_type(a);
   std::string s;
   herr_t rc;
@@ -191,19 +260,49 @@ std::string H5File::read_attr_string(const std::string& obj, const std::string& 
   H5Tclose(type);
   H5Aclose(a);
   H5Oclose(o);
-  h5check(rc, "read attribute " + name);
+  if (rc < 0) throw_unreadable(obj + " attribute " + name, "");
   while (!s.empty() && s.back() == '\0') s.pop_back();
   return s;
 }
 
+namespace {
+template <class T>
+T read_scalar_attr(hid_t o, const std::string& name, hid_t mem, std::string* why) {
+  T v{};
+  const hid_t a = H5Aopen(o, name.c_str(), H5P_DEFAULT);
+  if (a < 0 || H5Aread(a, mem, &v) < 0) {
+    *why = h5_reason();
+    if (why->empty()) *why = "unreadable";
+  }
+  if (a >= 0) H5Aclose(a);
+  return v;
+}
+}  // namespace
+
 double H5File::read_attr_double(const std::string& obj, const std::string& name) const {
   hid_t o = open_obj(obj);
-  hid_t a = h5id(H5Aopen(o, name.c_str(), H5P_DEFAULT), "open attribute " + name);
-  double v = 0;
-  h5check(H5Aread(a, H5T_NATIVE_DOUBLE, &v), "read attribute " + name);
-  H5Aclose(a);
+  std::string why;
+  const double v = read_scalar_attr<double>(o, name, H5T_NATIVE_DOUBLE, &why);
   H5Oclose(o);
+  if (!why.empty()) throw_unreadable(obj + " attribute " + name, why);
   return v;
+}
+
+long long H5File::read_attr_integer(const std::string& obj, const std::string& name) const {
+  hid_t o = open_obj(obj);
+  std::string why;
+  const long long v = read_scalar_attr<long long>(o, name, H5T_NATIVE_LLONG, &why);
+  H5Oclose(o);
+  if (!why.empty()) throw_unreadable(obj + " attribute " + name, why);
+  return v;
+}
+
+bool H5File::has_attr(const std::string& obj, const std::string& name) const {
+  if (obj != "/" && !exists(obj)) return false;
+  hid_t o = open_obj(obj);
+  const bool yes = H5Aexists(o, name.c_str()) > 0;
+  H5Oclose(o);
+  return yes;
 }
 
 bool H5File::exists(const std::string& path) const {
@@ -211,13 +310,12 @@ bool H5File::exists(const std::string& path) const {
 }
 
 void H5File::commit() {
-  h5check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
-  H5Fclose(file_);
-  file_ = -1;
-  if (mode_ == Mode::create) {
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-      throw std::runtime_error("cannot rename '" + tmp_ + "' to '" + path_ + "'");
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0 || H5Fclose(file_) < 0) {
+    file_ = -1;
+    throw InternalError("cannot write '" + path_ + "' (" + h5_reason() + ")");
   }
+  file_ = -1;
+  if (mode_ == Mode::create) commit_file(tmp_, path_);
   committed_ = true;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// CSV with a header line, written to "<path>.tmp" and renamed on commit() like the HDF5 results.
+// CSV with a header line, written under a temporary name and committed (made durable, renamed) like
+// the HDF5 results.
 #include <fstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ class Csv {
   std::string path_, tmp_;
   std::ofstream out_;
   bool committed_ = false;
+  int cleanup_ = -1;
 };
 
 }  // namespace stripes::io

@@ -1,7 +1,9 @@
 #pragma once
-// A small HDF5 layer: files are written to "<path>.tmp" and renamed on commit(), so a failed or
-// interrupted run never leaves a partial result under the final name. Every dataset carries
-// "units" and "description" attributes (docs/output.md lists the schema per command).
+// A small HDF5 layer: files are written under a temporary name of their own (io::temporary_name) and
+// made durable and renamed on commit(), so a failed or interrupted run never leaves a partial
+// result under the final name. Every dataset carries "units" and "description" attributes
+// (docs/output.md lists the schema per command) and a Fletcher32 checksum, verified on read.
+// Reading a missing, foreign, damaged or corrupt file throws io::InputError naming it.
 #include <hdf5.h>
 
 #include <complex>
@@ -33,6 +35,8 @@ class H5File {
   std::vector<std::size_t> shape(const std::string& path) const;
   std::string read_attr_string(const std::string& obj, const std::string& name) const;
   double read_attr_double(const std::string& obj, const std::string& name) const;
+  long long read_attr_integer(const std::string& obj, const std::string& name) const;
+  bool has_attr(const std::string& obj, const std::string& name) const;
   bool exists(const std::string& path) const;
 
   void commit();  // flush, close, rename tmp -> final (atomic on POSIX)
@@ -40,12 +44,14 @@ class H5File {
 
  private:
   hid_t open_obj(const std::string& obj) const;
+  [[noreturn]] void throw_unreadable(const std::string& obj, const std::string& why) const;
   hid_t attr_owner(const std::string& obj, const std::string& name) const;
   void write_attr(const std::string& obj, const std::string& name, hid_t file_type, hid_t mem_type, const void* value);
   std::string path_, tmp_;
   hid_t file_ = -1;
   Mode mode_;
   bool committed_ = false;
+  int cleanup_ = -1;  // io::remove_on_signal handle of the temporary file
 };
 
 // Provenance attributes on "/": stripes_version, git_revision, created_utc, command, case_file and
