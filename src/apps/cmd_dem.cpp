@@ -2,10 +2,14 @@
 // stripes dem run <case>:  N grains above that base at theta: time series, checkpoints, resume.
 #include <omp.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "command.hpp"
 #include "stripes/cg/dem_observer.hpp"
@@ -38,24 +42,96 @@ dem::DemCase read_case(Context& ctx) {
   return c;
 }
 
+// The frozen base of `dem run`: a file written by `dem base` for this box, refused in one line when
+// it is missing, not HDF5, damaged, or holds no usable base.
 std::vector<dem::V3> read_base(const std::string& path, const dem::DemCase& c) {
+  const std::string expected = "; expected a base file written by `stripes dem base <case>` (-dem_base_file)";
   if (!std::filesystem::exists(path))
     throw io::InputError("base file '" + path + "' does not exist: run `stripes dem base <case>` first (or set -dem_base_file)");
-  io::H5File f(path, io::H5File::Mode::read);
-  const double lx = f.read_attr_double("/base", "lx"), ly = f.read_attr_double("/base", "ly");
+  std::vector<double> x;
+  double lx = 0, ly = 0;
+  std::vector<std::size_t> shape;
+  try {
+    io::H5File f(path, io::H5File::Mode::read);
+    if (!f.exists("/base/x")) throw io::InputError("'" + path + "' holds no /base/x");
+    lx = f.read_attr_double("/base", "lx"), ly = f.read_attr_double("/base", "ly");
+    shape = f.shape("/base/x");
+    x = f.read_doubles("/base/x");
+  } catch (const io::InputError& e) {
+    throw io::InputError(std::string("option -dem_base_file: ") + e.what() + expected);
+  }
+  if (shape.size() != 2 || shape[1] != 3 || shape[0] == 0)
+    throw io::InputError("option -dem_base_file: /base/x of '" + path + "' is not a list of grain centres (n x 3)" + expected);
+  for (double v : x)
+    if (!std::isfinite(v)) throw io::InputError("option -dem_base_file: '" + path + "' holds a non-finite position" + expected);
   if (lx != c.box.lx || ly != c.box.ly)
     throw io::InputError("base file '" + path + "' is for a box " + std::to_string(lx) + " x " + std::to_string(ly) +
                          ", the case has " + std::to_string(c.box.lx) + " x " + std::to_string(c.box.ly));
-  const auto x = f.read_doubles("/base/x");
   std::vector<dem::V3> b(x.size() / 3);
   for (std::size_t i = 0; i < b.size(); ++i) b[i] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
   return b;
+}
+
+// A number as the checkpoint's identity records it: every bit.
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// The base as the trajectory sees it: its grains, bit for bit (FNV-1a of the positions), wherever
+// the file lies now.
+std::string base_identity(const std::vector<dem::V3>& base) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const dem::V3& p : base)
+    for (double v : {p.x, p.y, p.z}) {
+      unsigned char bytes[sizeof v];
+      std::memcpy(bytes, &v, sizeof v);
+      for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ULL;
+    }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%zu grains, fnv1a %016llx)", base.size(), static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// Every option the trajectory, its series or its coarse-grained sums depend on.
+std::vector<std::pair<std::string, std::string>> run_identity(const dem::DemCase& c, const cg::Spec& g,
+                                                              const std::vector<dem::V3>& base) {
+  return {{"-dem_n", std::to_string(c.n)},
+          {"-dem_seed", std::to_string(c.seed)},
+          {"-dem_base_file", base_identity(base)},
+          {"-dem_lx", exact(c.box.lx)},
+          {"-dem_ly", exact(c.box.ly)},
+          {"-dem_theta", exact(c.theta)},
+          {"-dem_kn", exact(c.contact.kn)},
+          {"-dem_e", exact(c.contact.e)},
+          {"-dem_kt_ratio", exact(c.contact.kt_ratio)},
+          {"-dem_mu", exact(c.contact.mu)},
+          {"-dem_gamma_t", exact(c.contact.gamma_t)},
+          {"-dem_dt_fraction", exact(c.contact.dt_fraction)},
+          {"-dem_skin", exact(c.neighbour.skin)},
+          {"-dem_list_streaming", c.neighbour.streaming ? "true" : "false"},
+          {"-dem_series_dt", exact(c.series_dt)},
+          {"-cg_every", std::to_string(g.every)},
+          {"-cg_coordinates", g.coords == cg::Grid::Coords::z ? "z" : "yz"},
+          {"-cg_kernel", g.kernel},
+          {"-cg_dz", exact(g.dz)},
+          {"-cg_z_min", exact(g.z_min)},
+          {"-cg_z_max", exact(g.z_max)},
+          {"-cg_dy", exact(g.dy)},
+          {"-cg_y0", exact(g.y0)},
+          {"-cg_width_z", exact(g.width_z)},
+          {"-cg_width_y", exact(g.width_y)},
+          {"-cg_block_dt", exact(g.block_dt)},
+          {"-cg_t_start", exact(g.t_start)}};
 }
 
 int base_fn(Context& ctx) {
   dem::DemCase c = read_case(ctx);
   ctx.check_options(false);
   if (ctx.help || ctx.rank != 0) return 0;
+  const long long poured = static_cast<long long>(std::ceil(c.base_layer * c.box.lx * c.box.ly / dem::kMass));
+  dem::check_fits_memory(poured, "-dem_base_layer x -dem_lx x -dem_ly");
   const dem::Derived d = dem::derive(c.contact);
   std::printf("dem base: box %.4g x %.4g, pour %.3g d of solid (%ld grains), settle %.3g (%ld steps of dt = %.4g)\n",
               c.box.lx, c.box.ly, c.base_layer,
@@ -144,8 +220,9 @@ int run_fn(Context& ctx) {
     if (!e1 && !e2 && out == in)
       throw io::InputError("option -output: value '" + ctx.output_path + "' is the base file (-dem_base_file); expected another path");
   }
-  dem::install_signal_handlers();  // before anything long: a signal from now on means "checkpoint and stop"
+  dem::install_snapshot_handler();
   const std::vector<dem::V3> base = read_base(c.base_file, c);
+  dem::check_fits_memory(static_cast<long long>(base.size()) + c.n, "-dem_n");
   dem::System s(c.contact, c.box, c.neighbour);
   s.set_theta(c.theta);
   const double z_base = dem::place_flow(s, base, c.n, c.seed);
@@ -164,6 +241,7 @@ int run_fn(Context& ctx) {
   cfg.provenance_command = ctx.command;
   cfg.provenance_case = ctx.case_file;
   cfg.threads = omp_get_max_threads();
+  cfg.identity = run_identity(c, spec, base);
   dem::Series series;
   std::vector<dem::Observer*> observers;
   std::unique_ptr<cg::DemObserver> cgo;
@@ -177,7 +255,7 @@ int run_fn(Context& ctx) {
   }
   int threads_then = 0;
   bool resumed = false;
-  if (!c.fresh) resumed = dem::read_checkpoint(cfg.checkpoint_path, s, series, observers, &threads_then);
+  if (!c.fresh) resumed = dem::read_checkpoint(cfg.checkpoint_path, cfg, s, series, observers, &threads_then);
   if (!resumed) s.setup();
   std::printf("dem run: %zu grains (%zu base), box %.4g x %.4g, theta %.3g deg; k_n %.4g, e %.3g (base %.4f), mu %.3g, "
               "k_t/k_n %.4g, gamma_t %.4g; t_c %.5g, dt %.5g; skin %.3g; %d threads\n",
@@ -193,6 +271,7 @@ int run_fn(Context& ctx) {
                    threads_then, cfg.threads);
   }
   std::fflush(stdout);
+  dem::install_stop_handlers();  // from here a signal means "checkpoint and stop"; before, nothing was lost
   const dem::RunResult r = dem::run_loop(s, cfg, series, observers);
   if (r.end == dem::RunResult::End::explosion) {
     std::fprintf(stderr, "stripes: error: dem run stopped: %s; the last good checkpoint is %s\n", r.message.c_str(),

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "stripes/dem/setup.hpp"
+#include "stripes/io/error.hpp"
+#include "stripes/io/memory.hpp"
 #include "stripes/io/options.hpp"
 
 namespace stripes::dem {
@@ -66,6 +69,18 @@ DemCase read_dem_case(io::Options& o) {
   if (c.box.lx < 3 * rc || c.box.ly < 3 * rc)
     throw io::InputError("-dem_lx and -dem_ly must be at least 3 (1 + skin) = " + std::to_string(3 * rc));
   return c;
+}
+
+void check_fits_memory(long long grains, const std::string& option) {
+  if (grains > std::numeric_limits<std::int32_t>::max())
+    throw io::InputError(option + ": " + std::to_string(grains) + " grains; at most " +
+                         std::to_string(std::numeric_limits<std::int32_t>::max()) + " (32-bit indices)");
+  const std::uint64_t need = static_cast<std::uint64_t>(grains) * kBytesPerGrain;
+  const std::uint64_t have = io::available_memory();
+  if (have > 0 && need > have)
+    throw io::InputError(option + ": " + std::to_string(grains) + " grains need about " + std::to_string(need) +
+                         " bytes (" + io::format_number(need / 1e9, 3) + " GB at " + std::to_string(kBytesPerGrain) +
+                         " per grain); this machine has " + std::to_string(have) + " bytes available");
 }
 
 long steps_for(double t, double dt) {

@@ -8,9 +8,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
+#include "stripes/io/error.hpp"
 #include "stripes/io/h5.hpp"
+#include "stripes/io/signals.hpp"
 
 namespace stripes::dem {
 
@@ -18,7 +21,6 @@ volatile std::sig_atomic_t g_stop_requested = 0, g_snapshot_requested = 0;
 
 namespace {
 
-extern "C" void on_stop(int) { g_stop_requested = 1; }
 extern "C" void on_snapshot(int) { g_snapshot_requested = 1; }
 
 std::vector<double> flat(const std::vector<V3>& a) {
@@ -85,29 +87,35 @@ void write_params(io::H5File& f, const System& s) {
   f.attr("/params", "gz", s.gravity().z);
 }
 
-void check_params(const io::H5File& f, const System& s, const std::string& path) {
-  auto same = [&](const char* name, double v) {
-    const double w = f.read_attr_double("/params", name);
-    if (w != v)
-      throw std::runtime_error("checkpoint '" + path + "' was written with " + name + " = " + std::to_string(w) +
-                               ", this run has " + std::to_string(v) +
-                               "; remove the checkpoint (or pass -dem_fresh) to start over");
-  };
-  const ContactParams& c = s.contact();
-  same("kn", c.kn), same("e", c.e), same("kt_ratio", c.kt_ratio), same("mu", c.mu), same("gamma_t", c.gamma_t);
-  same("dt_fraction", c.dt_fraction), same("lx", s.box().lx), same("ly", s.box().ly);
-  same("skin", s.neighbour().skin), same("gx", s.gravity().x), same("gz", s.gravity().z);
+// Whatever made the trajectory (cfg.identity: option -> value) is stored with the checkpoint and
+// must be the same to resume it: a checkpoint of another case would otherwise continue silently.
+void write_identity(io::H5File& f, const RunConfig& cfg) {
+  f.attr("/", "checkpoint_format", kCheckpointFormat);
+  f.group("/identity");
+  for (const auto& [option, value] : cfg.identity) f.attr("/identity", option.substr(1), value);
+}
+
+void check_identity(const io::H5File& f, const RunConfig& cfg, const std::string& path) {
+  const std::string again = "; resume with the same value, pass -dem_fresh to start over (replacing the checkpoint) or choose another -output";
+  long long format = 1;
+  if (f.has_attr("/", "checkpoint_format")) format = f.read_attr_integer("/", "checkpoint_format");
+  if (format != kCheckpointFormat)
+    throw io::InputError("checkpoint '" + path + "' has format " + std::to_string(format) + ", this stripes resumes format " +
+                         std::to_string(kCheckpointFormat) + " only; pass -dem_fresh to start over (replacing the checkpoint)");
+  for (const auto& [option, value] : cfg.identity) {
+    const std::string name = option.substr(1);
+    const std::string then = f.has_attr("/identity", name) ? f.read_attr_string("/identity", name) : "(not recorded)";
+    if (then != value)
+      throw io::InputError("checkpoint '" + path + "' was written with " + option + " " + then + ", this run has " +
+                           option + " " + value + again);
+  }
 }
 
 }  // namespace
 
-void install_signal_handlers() {
-  std::signal(SIGINT, on_stop);
-  std::signal(SIGTERM, on_stop);
-#ifdef SIGUSR1
-  std::signal(SIGUSR1, on_snapshot);
-#endif
-}
+void install_snapshot_handler() { std::signal(SIGUSR1, on_snapshot); }
+
+void install_stop_handlers() { io::catch_stop_signals(&g_stop_requested); }
 
 Sample measure(const System& s, double z_base) {
   Sample r{};
@@ -136,8 +144,10 @@ void write_checkpoint(const std::string& path, const System& s, const Series& se
   io::H5File f(path, io::H5File::Mode::create);
   if (!cfg.provenance_command.empty()) io::write_provenance(f, {cfg.provenance_command, cfg.provenance_case});
   write_params(f, s);
+  write_identity(f, cfg);
   const System::State st = s.state();
   f.group("/state");
+  f.attr("/state", "max_overlap", st.max_overlap);
   f.write("/state/counters", std::vector<long long>{st.step, st.rebuilds, cfg.threads, st.build_step}, "1",
           "step, neighbour-list rebuilds, OpenMP threads of the run that wrote it, step of the last build");
   f.write("/state/stream", flat(st.stream), "sqrt(g d)", "mean flow per cell layer at the last build (rebuild test)",
@@ -163,34 +173,47 @@ void write_checkpoint(const std::string& path, const System& s, const Series& se
   f.commit();
 }
 
-bool read_checkpoint(const std::string& path, System& s, Series& series, const std::vector<Observer*>& observers,
-                     int* threads_written) {
+bool read_checkpoint(const std::string& path, const RunConfig& cfg, System& s, Series& series,
+                     const std::vector<Observer*>& observers, int* threads_written) {
   if (!std::filesystem::exists(path)) return false;
-  io::H5File f(path, io::H5File::Mode::read);
-  check_params(f, s, path);
-  System::State st;
-  const auto counters = f.read_integers("/state/counters");
-  st.step = counters.at(0);
-  st.rebuilds = counters.at(1);
-  st.build_step = counters.at(3);
-  st.stream = unflat(f.read_doubles("/state/stream"));
-  if (threads_written) *threads_written = static_cast<int>(counters.at(2));
-  st.x = unflat(f.read_doubles("/state/x"));
-  st.v = unflat(f.read_doubles("/state/v"));
-  st.w = unflat(f.read_doubles("/state/w"));
-  st.f = unflat(f.read_doubles("/state/f"));
-  st.t = unflat(f.read_doubles("/state/torque"));
-  st.xref = unflat(f.read_doubles("/state/xref"));
-  for (long long t : f.read_integers("/state/tag")) st.tag.push_back(t);
-  for (long long t : f.read_integers("/state/frozen")) st.frozen.push_back(static_cast<std::uint8_t>(t));
-  const auto pr = f.read_integers("/state/pairs");
-  for (std::size_t k = 0; k + 1 < pr.size(); k += 2)
-    st.pairs.push_back({static_cast<std::int32_t>(pr[k]), static_cast<std::int32_t>(pr[k + 1])});
-  st.shear = unflat(f.read_doubles("/state/shear"));
-  s.restore(st);
-  read_series(f, series);
-  for (Observer* o : observers)
-    if (f.exists("/observers/" + o->name())) o->load(f, "/observers/" + o->name());
+  const std::string fresh = "; pass -dem_fresh to start over (replacing the checkpoint)";
+  std::unique_ptr<io::H5File> file;
+  try {
+    file = std::make_unique<io::H5File>(path, io::H5File::Mode::read);
+  } catch (const io::InputError& e) {
+    throw io::InputError("checkpoint '" + path + "' is corrupt or not a checkpoint (" + e.what() + ")" + fresh);
+  }
+  const io::H5File& f = *file;
+  check_identity(f, cfg, path);
+  try {
+    System::State st;
+    const auto counters = f.read_integers("/state/counters");
+    if (counters.size() != 4) throw std::runtime_error("/state/counters has " + std::to_string(counters.size()) + " entries, not 4");
+    st.step = counters[0];
+    st.rebuilds = counters[1];
+    st.build_step = counters[3];
+    st.max_overlap = f.read_attr_double("/state", "max_overlap");
+    st.stream = unflat(f.read_doubles("/state/stream"));
+    if (threads_written) *threads_written = static_cast<int>(counters[2]);
+    st.x = unflat(f.read_doubles("/state/x"));
+    st.v = unflat(f.read_doubles("/state/v"));
+    st.w = unflat(f.read_doubles("/state/w"));
+    st.f = unflat(f.read_doubles("/state/f"));
+    st.t = unflat(f.read_doubles("/state/torque"));
+    st.xref = unflat(f.read_doubles("/state/xref"));
+    for (long long t : f.read_integers("/state/tag")) st.tag.push_back(t);
+    for (long long t : f.read_integers("/state/frozen")) st.frozen.push_back(static_cast<std::uint8_t>(t));
+    const auto pr = f.read_integers("/state/pairs");
+    for (std::size_t k = 0; k + 1 < pr.size(); k += 2)
+      st.pairs.push_back({static_cast<std::int32_t>(pr[k]), static_cast<std::int32_t>(pr[k + 1])});
+    st.shear = unflat(f.read_doubles("/state/shear"));
+    s.restore(st);
+    read_series(f, series);
+    for (Observer* o : observers)
+      if (f.exists("/observers/" + o->name())) o->load(f, "/observers/" + o->name());
+  } catch (const std::runtime_error& e) {  // io::InputError from the file, or an inconsistent state
+    throw io::InputError("checkpoint '" + path + "' is corrupt (" + e.what() + ")" + fresh);
+  }
   return true;
 }
 

@@ -270,6 +270,7 @@ System::State System::state() const {
   s.frozen = frozen_;
   s.pairs = pairs_;
   s.shear = shear_;
+  s.max_overlap = max_overlap_;
   return s;
 }
 
@@ -303,7 +304,7 @@ void System::restore(const State& s) {
   shear_ = s.shear;
   for (std::size_t k = 0; k < shear_.size(); ++k)
     touch_[k] = (shear_[k].x != 0.0 || shear_[k].y != 0.0 || shear_[k].z != 0.0) ? 1 : 0;
-  max_overlap_ = 0;
+  max_overlap_ = s.max_overlap;
   ready_ = true;
 }
 

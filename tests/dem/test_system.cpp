@@ -272,7 +272,7 @@ TEST(DemSystem, ObserverSumsSurviveACheckpoint) {
   c.set_theta(25.0);
   Counter cc;
   stripes::dem::Series sc;
-  ASSERT_TRUE(stripes::dem::read_checkpoint(ck, c, sc, {&cc}, nullptr));
+  ASSERT_TRUE(stripes::dem::read_checkpoint(ck, cfg, c, sc, {&cc}, nullptr));
   cfg.end_step = 2000;
   stripes::dem::run_loop(c, cfg, sc, {&cc});
   EXPECT_EQ(ca.n, 2000 / 7);

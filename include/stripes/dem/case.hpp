@@ -46,6 +46,15 @@ struct DemCase {
 // Reads every dem_ key (prefix "dem_"). Throws io::InputError on bad values.
 DemCase read_dem_case(io::Options& o);
 
+// Memory a system of `grains` grains takes at its peak (checkpoint writing): the System's arrays,
+// about 300 B per grain and 100 B per neighbour pair (3.6 pairs per grain in a dense flow), and
+// the checkpoint's copy of the state, about 300 B more. An estimate, meant to be generous.
+inline constexpr std::uint64_t kBytesPerGrain = 1024;
+
+// Refuses (io::InputError, naming `option` and the bytes needed) a size whose arrays would not fit
+// in the memory the machine has available now, or whose indices would not fit 32 bits.
+void check_fits_memory(long long grains, const std::string& option);
+
 // Steps in a simulated time interval, at least 1 (0 stays 0).
 long steps_for(double t, double dt);
 

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stripes/dem/system.hpp"
@@ -52,7 +53,13 @@ struct RunConfig {
   std::string snapshot_prefix;  // <prefix>_<step>.h5
   std::string provenance_command, provenance_case;
   int threads = 1;              // recorded in checkpoints (bitwise resume needs the same count)
+  // What the trajectory and its series depend on, as (option, value) pairs ("-dem_n", "1500"): stored
+  // with each checkpoint; resuming one written with another value is refused naming the option.
+  std::vector<std::pair<std::string, std::string>> identity;
 };
+
+// Version of the checkpoint layout; a checkpoint of another version is not resumed.
+inline constexpr long long kCheckpointFormat = 2;
 
 struct RunResult {
   enum class End { done, signal, explosion } end = End::done;
@@ -68,15 +75,21 @@ struct Series {
 // Runs s to cfg.end_step. Checkpoints carry the state, the series and observer sums.
 RunResult run_loop(System& s, const RunConfig& cfg, Series& series, const std::vector<Observer*>& observers);
 
-// Checkpoint I/O. write is atomic; read returns false when the file does not exist.
+// Checkpoint I/O. write is atomic and durable; read returns false when the file does not exist and
+// throws io::InputError (naming -dem_fresh) for a corrupt checkpoint, one of another format, or
+// one whose cfg.identity differs from this run's.
 void write_checkpoint(const std::string& path, const System& s, const Series& series,
                       const std::vector<Observer*>& observers, const RunConfig& cfg);
-bool read_checkpoint(const std::string& path, System& s, Series& series, const std::vector<Observer*>& observers,
-                     int* threads_written);
+bool read_checkpoint(const std::string& path, const RunConfig& cfg, System& s, Series& series,
+                     const std::vector<Observer*>& observers, int* threads_written);
 void write_snapshot(const std::string& path, const System& s, const RunConfig& cfg);
 
-// Signals: SIGINT/SIGTERM ask the loop to checkpoint and stop; SIGUSR1 asks for a snapshot.
-void install_signal_handlers();
+// Signals. SIGUSR1 asks for a snapshot (install before anything long: its default ends the
+// process). From install_stop_handlers on, SIGINT/SIGTERM/SIGHUP/SIGQUIT ask the loop to
+// checkpoint and stop; before (set-up: reading the base, placing, the first list build) they end
+// the process at once, as in every command (io/signals.hpp): there is nothing to save yet.
+void install_snapshot_handler();
+void install_stop_handlers();
 extern volatile std::sig_atomic_t g_stop_requested, g_snapshot_requested;
 
 }  // namespace stripes::dem

@@ -137,6 +137,7 @@ class System {
     std::vector<std::uint8_t> frozen;
     std::vector<Pair> pairs;
     std::vector<V3> shear;
+    double max_overlap = 0;  // of the last force evaluation (reported before the first new step)
   };
   State state() const;
   void restore(const State& s);  // rebuilds the same list from xref; history copied
