@@ -36,6 +36,12 @@ int run(Context& ctx) {
   if (!(Imax > Imin))
     throw io::InputError("options -rheology_I_min/-rheology_I_max: values '" + std::to_string(Imin) + "', '" +
                          std::to_string(Imax) + "' are not ordered; expected I_min < I_max");
+  // a table law is defined on its table only: refuse a range past its ends before any work
+  for (const rheology::Interval& v : {range, r.dilatancy ? r.dilatancy->valid_range() : range})
+    if (Imin < v.lo || Imax > v.hi)
+      throw io::InputError("options -rheology_I_min/-rheology_I_max: range [" + io::format_number(Imin, 6) + ", " +
+                           io::format_number(Imax, 6) + "] reaches beyond the laws' valid range [" +
+                           io::format_number(v.lo, 6) + ", " + io::format_number(v.hi, 6) + "]; expected a range inside it");
   ctx.check_options(false);
   if (ctx.help) return 0;
 

@@ -85,7 +85,9 @@ Physics read_physics(MPI_Comm comm) {
                                     {"N", "I", "C"}, "C");
   ph.kind = parse_kind(kind);
   ph.theta = o.real("-theta", "inclination angle [deg]", 25.0, io::in_open(0.0, 90.0)) * std::numbers::pi / 180.0;
-  ph.depth = o.real("-depth", "flow depth h [d]", 10.0, io::positive());
+  // deeper than 1e10 d the base state's Newton no longer converges to round-off (1e16: not at all)
+  ph.depth = o.real("-depth", "flow depth h [d]", 10.0,
+                    {[](double h) { return h > 0 && h <= 1e10; }, "a positive value up to 1e10"});
   if (ph.kind == Kind::newtonian)
     ph.phi_const = o.real("-phi", "volume fraction of the Newtonian film [-]", 1.0, io::in_open(0.0, 1.0 + 1e-12));
   o.end();

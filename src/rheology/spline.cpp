@@ -89,7 +89,7 @@ SplineEval SteffenSpline::eval(double x) const {
   if (!(x >= x_.front() - tol && x <= x_.back() + tol)) {
     std::ostringstream m;
     m << "tabulated law evaluated at I = " << x << ", outside its table [" << x_.front() << ", "
-      << x_.back() << "]";
+      << x_.back() << "]; extend the table to cover it";
     throw std::domain_error(m.str());
   }
   const std::size_t i = segment(x);
