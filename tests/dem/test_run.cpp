@@ -44,28 +44,8 @@ fs::path workdir() {
   return d.path;
 }
 
-// Runs `stripes args...` as a child; returns its pid (not waited for).
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
-    (void)f;
-    ::dup2(::fileno(stdout), 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(STRIPES_BINARY));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(STRIPES_BINARY, argv.data());
-    std::_Exit(127);
-  }
-  return pid;
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
+using stripes::test::spawn;
+using stripes::test::wait_for;
 
 int run(const std::vector<std::string>& args, const std::string& logname) {
   return wait_for(spawn(args, workdir() / logname));

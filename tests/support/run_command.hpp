@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -28,6 +29,30 @@ inline std::string slurp(const std::filesystem::path& p) {
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
   std::fclose(f);
   return s;
+}
+
+// Runs `stripes args...` as a child with stdout and stderr into `log`; returns its pid (not waited for).
+inline pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
+    (void)f;
+    ::dup2(::fileno(stdout), 2);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(STRIPES_BINARY));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(STRIPES_BINARY, argv.data());
+    std::_Exit(127);
+  }
+  return pid;
+}
+
+// Its exit status, or 128 + the signal that ended it (as a shell reports it).
+inline int wait_for(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 inline Out run(const std::string& args) {
@@ -60,7 +85,8 @@ inline void expect_refusal(const std::string& args, int rc, const std::vector<st
   EXPECT_EQ(o.text.find("PETSC"), std::string::npos) << o.text;
   for (const auto& s : must_contain) EXPECT_NE(o.text.find(s), std::string::npos) << "missing '" << s << "' in: " << o.text;
   EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+  for (const auto& e : std::filesystem::directory_iterator(tmpdir()))  // temporary or lock files
+    EXPECT_EQ(e.path().filename().string().find("should_not_exist.h5"), std::string::npos) << e.path();
 }
 
 }  // namespace stripes::test

@@ -1,0 +1,1 @@
+stripes_gtest(test_hardening LABELS regression SOURCES test_hardening.cpp)
