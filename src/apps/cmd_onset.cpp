@@ -1,7 +1,9 @@
 // stripes onset <case>: the neutral angle of longitudinal rolls (k_x = 0), its wavenumber and
 // wavelength, and the mode a periodic width admits first (stability/onset.hpp, docs/onset.md).
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "command.hpp"
 #include "problem.hpp"
@@ -26,16 +28,20 @@ struct AtAngle {
   std::unique_ptr<stability::Dispersion> d;
 };
 
-std::shared_ptr<AtAngle> at_angle(const Problem& p0, const Spectral& s0, double theta_deg) {
+// depth <= 0: the case's own.
+std::shared_ptr<AtAngle> at_angle(const Problem& p0, const Spectral& s0, double theta_deg, double depth = 0) {
   auto h = std::make_shared<AtAngle>();
   auto& p = h->p;
   p.physics = p0.physics;
   p.physics.theta = theta_deg * kDeg;
+  if (depth > 0) p.physics.depth = depth;
   // The case's branch by its sign (the index of a root may change with the angle).
   const bool rising = p0.branch.chosen < 0 || p0.branch.roots[p0.branch.chosen].dmu > 0;
   p.branch = base::select_branch(p.physics, rising ? "rising" : "falling");
   base::set_incompressible_density(p.physics, p.branch);
-  p.main.model = std::make_unique<model::ColumnModel>(p.physics, p0.main.model->column());
+  const auto& c0 = p0.main.model->column();
+  p.main.model = std::make_unique<model::ColumnModel>(
+      p.physics, depth > 0 ? column::Column(c0.degree(), depth, c0.map(), c0.method()) : c0);
   p.main.base = base::steady_state(*p.main.model, p.branch);
   h->s.degrees = s0.degrees;
   h->s.settings = s0.settings;
@@ -49,11 +55,22 @@ struct Opts {
   stability::OnsetSettings onset;
   double width, width_dtheta;
   int width_span;
+  stability::BranchSettings branches;
+  std::vector<double> oblique_kx;
+  std::vector<double> depths;  // of the neutral curve (empty: none)
   Spectral spectral;
 };
 
+// The neutral curve θ_c(h): the whole search at each depth; a depth without an onset in the range
+// keeps NaN and its reason.
+struct NeutralPoint {
+  double depth, theta_c = NAN, k_c = NAN;
+  std::string why;
+};
+
 void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, const AtAngle& c,
-              const stability::Quantised& q) {
+              const stability::Quantised& q, const stability::Branches& br, const stability::ModeLocation& where_c,
+              const stability::Oblique& ob, const std::vector<NeutralPoint>& neutral) {
   io::H5File f(ctx.output_path, io::H5File::Mode::create);
   io::write_provenance(f, {ctx.command, ctx.case_file});
   std::vector<double> th, g, k, edge;
@@ -105,6 +122,79 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.attr("/onset", "n_first_growth", q.growth_first);
   f.attr("/onset", "n_first_theta", r.theta_c + op.width_dtheta);
   f.attr("/onset", "model", model::kind_name(c.p.physics.kind));
+  f.attr("/onset", "surface_depth", op.branches.surface_depth);
+  f.attr("/onset", "centroid_velocity", where_c.velocity.centroid);
+  f.attr("/onset", "top_fraction_velocity", where_c.velocity.top_fraction);
+  f.attr("/onset", "centroid_scalar", where_c.scalar.centroid);
+  f.attr("/onset", "top_fraction_scalar", where_c.scalar.top_fraction);
+
+  // The scan: one row per (theta, k, rank) with a physical eigenvalue.
+  std::vector<double> mt, mk, mg, mf;
+  std::vector<long long> mr;
+  for (const auto& pt : br.map)
+    for (std::size_t j = 0; j < pt.sigma.size(); ++j)
+      mt.push_back(pt.theta), mk.push_back(pt.k), mr.push_back(static_cast<long long>(j + 1)),
+          mg.push_back(pt.sigma[j].real()), mf.push_back(pt.sigma[j].imag());
+  f.group("/onset/map");
+  f.write("/onset/map/theta", mt, "deg", "angle of the branch scan (one row per theta, k, rank)");
+  f.write("/onset/map/k", mk, "1/d", "cross-slope wavenumber k_y (k_x = 0)");
+  f.write("/onset/map/rank", mr, "1", "j: the j-th rightmost converged physical eigenvalue (Im sigma >= 0)");
+  f.write("/onset/map/growth_rate", mg, "sqrt(g/d)", "Re sigma of rank j");
+  f.write("/onset/map/frequency", mf, "sqrt(g/d)", "Im sigma of rank j");
+  f.write("/onset/map/band_theta", br.band_theta, "deg", "the scan angles");
+  std::vector<long long> nb(br.bands.begin(), br.bands.end());
+  f.write("/onset/map/bands", nb, "1", "disjoint k-bands of the scan grid with Re sigma_1 > 0, per scan angle");
+  std::vector<double> bt, blo, bhi, bk, bg, bf, bcv, btv, bcs, bts;
+  std::vector<long long> brk;
+  for (const auto& c : br.crossings) {
+    brk.push_back(c.rank), bt.push_back(c.theta_c), blo.push_back(c.lo), bhi.push_back(c.hi), bk.push_back(c.k_c);
+    bg.push_back(c.growth), bf.push_back(c.frequency);
+    bcv.push_back(c.where.velocity.centroid), btv.push_back(c.where.velocity.top_fraction);
+    bcs.push_back(c.where.scalar.centroid), bts.push_back(c.where.scalar.top_fraction);
+  }
+  f.group("/onset/branches");
+  f.write("/onset/branches/rank", brk, "1", "rank j of the branch that crosses zero in the range");
+  f.write("/onset/branches/theta_c", bt, "deg", "its neutral angle (zero of g_j interpolated in the bracket)");
+  f.write("/onset/branches/bracket_lo", blo, "deg", "g_j <= 0 here");
+  f.write("/onset/branches/bracket_hi", bhi, "deg", "g_j > 0 here");
+  f.write("/onset/branches/k_c", bk, "1/d", "argmax over k of Re sigma_j at bracket_hi");
+  f.write("/onset/branches/growth_rate", bg, "sqrt(g/d)", "Re sigma_j there");
+  f.write("/onset/branches/frequency", bf, "sqrt(g/d)", "Im sigma_j there");
+  f.write("/onset/branches/centroid_velocity", bcv, "d", "depth below the surface of the centroid of |u'|^2+|v'|^2+|w'|^2");
+  f.write("/onset/branches/top_fraction_velocity", btv, "1", "fraction of that norm within surface_depth of the surface");
+  f.write("/onset/branches/centroid_scalar", bcs, "d", "the same for |phi'|^2 (model C) or |p'|^2 (N, I)");
+  f.write("/onset/branches/top_fraction_scalar", bts, "1", "the same for the scalar field");
+
+  std::vector<double> ox, oy, og, of, oc;
+  std::vector<long long> ov, ocr;
+  for (std::size_t i = 0; i < ob.points.size(); ++i) {
+    const auto& pt = ob.points[i];
+    ox.push_back(pt.kx), oy.push_back(pt.ky), oc.push_back(pt.converged);
+    og.push_back(pt.verdict != Verdict::ill_posed ? pt.sigma.real() : NAN);
+    of.push_back(pt.verdict != Verdict::ill_posed ? pt.sigma.imag() : NAN);
+    ov.push_back(static_cast<long long>(pt.verdict)), ocr.push_back(static_cast<long long>(ob.criterion[i]));
+  }
+  f.group("/onset/oblique");
+  f.write("/onset/oblique/kx", ox, "1/d", "downslope wavenumber");
+  f.write("/onset/oblique/ky", oy, "1/d", "cross-slope wavenumber (0 or k_c)");
+  f.write("/onset/oblique/growth_rate", og, "sqrt(g/d)", "Re sigma of the leading candidate at theta_c (NaN: ill-posed)");
+  f.write("/onset/oblique/frequency", of, "sqrt(g/d)", "Im sigma of the leading candidate");
+  f.write("/onset/oblique/converged", oc, "1", "1 when the leading candidate is converged");
+  f.write("/onset/oblique/verdict", ov, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
+  f.write("/onset/oblique/criterion", ocr, "1", "frozen-coefficient criterion of the direction: 0 well-posed, 1 ill-posed, 2 unknown");
+  f.attr("/onset/oblique", "verdict", ob.frozen_ill_posed ? std::string("ill-posed") : stability::verdict_name(ob.verdict));
+  f.attr("/onset/oblique", "stripes_first", static_cast<long long>(!ob.beaten));
+
+  if (!neutral.empty()) {
+    std::vector<double> nd, nt, nk, nl;
+    for (const auto& n : neutral)
+      nd.push_back(n.depth), nt.push_back(n.theta_c), nk.push_back(n.k_c), nl.push_back(2 * M_PI / (n.k_c * n.depth));
+    f.group("/onset/neutral");
+    f.write("/onset/neutral/depth", nd, "d", "depth h");
+    f.write("/onset/neutral/theta_c", nt, "deg", "neutral angle of the search at that depth (NaN: none in the range)");
+    f.write("/onset/neutral/k_c", nk, "1/d", "its k_c");
+    f.write("/onset/neutral/lambda_c_over_h", nl, "1", "2 pi / (k_c h)");
+  }
   write_base(f, c.p);  // at theta_c
   f.commit();
 }
@@ -129,6 +219,19 @@ int run(Context& ctx) {
     op.width_dtheta = o.real("-width_dtheta", "the modes k = 2 pi n / W are compared at theta_c + this [deg]", 0.05,
                              io::positive());
     op.width_span = static_cast<int>(o.integer("-width_span", "modes tried either side of the n nearest k_c", 3, io::int_in(0, 1000)));
+    auto& b = op.branches;
+    b.ranks = static_cast<int>(o.integer("-branches", "ranks of the branch scan (j-th rightmost physical eigenvalue); 0: no scan", 3,
+                                         io::int_in(0, 20)));
+    b.angles = static_cast<int>(o.integer("-branch_angles", "angles of the branch scan, from the bracket's stable end to theta_max", 7,
+                                          io::int_in(2, 1000)));
+    b.k_grid = static_cast<int>(o.integer("-branch_k_num", "points of the branch scan's log k-grid on [k_min, k_max]", 13,
+                                          io::int_in(2, 10000)));
+    b.steps = static_cast<int>(o.integer("-branch_steps", "bisections of each branch's crossing", 5, io::int_in(0, 60)));
+    b.surface_depth = o.real("-surface_depth", "surface layer of the mode-location metric: fraction of the norm within this of the surface [d]",
+                             3.0, io::positive());
+    op.oblique_kx = o.reals("-oblique_kx", "downslope wavenumbers checked at theta_c, at k_y = 0 and k_y = k_c [1/d]",
+                            {0.01, 0.05, 0.2, 1.0}, io::positive());
+    op.depths = o.reals("-depths", "depths of the neutral curve theta_c(h), each a whole search (empty: none) [d]", {}, io::positive());
     read_spectral(o, "onset_", p, op.spectral);
     o.end();
   }
@@ -149,6 +252,29 @@ int run(Context& ctx) {
   const auto at_c = at_angle(p, op.spectral, r.theta_c);  // its base state for the output
   const auto above = at_angle(p, op.spectral, r.theta_c + op.width_dtheta);
   const auto q = stability::quantise(*above->d, r.k_c, op.width, op.width_span);
+  stability::Branches br;
+  if (op.branches.ranks > 0) br = stability::find_branches(at, r.lo, op.theta_max, os, op.branches);
+  stability::ModeLocation where_c;
+  {
+    const auto pc = stability::ranked(*at_c->d, r.theta_c, r.k_c, 1);
+    if (!pc.sigma.empty()) where_c = stability::locate_rank(*at_c->d, pc, 1, op.branches.surface_depth);
+  }
+  const auto ob = stability::oblique(*at_c->d, r.k_c, r.at_c.growth, op.oblique_kx);
+  std::vector<NeutralPoint> neutral;
+  for (double hd : op.depths) {
+    NeutralPoint n{hd};
+    try {
+      auto at_h = [&](double deg) {
+        const auto hh = at_angle(p, op.spectral, deg, hd);
+        return std::shared_ptr<const stability::Dispersion>(hh, hh->d.get());
+      };
+      const auto rn = stability::find_onset(at_h, op.theta_min, op.theta_max, os);
+      n.theta_c = rn.theta_c, n.k_c = rn.k_c;
+    } catch (const io::NoSolution& e) {
+      n.why = e.what();
+    }
+    neutral.push_back(n);
+  }
   if (ctx.rank != 0) return 0;
 
   const double h = p.physics.depth;
@@ -182,7 +308,51 @@ int run(Context& ctx) {
     std::printf("at theta_c + %g deg no mode of n = %d..%d is converged\n", op.width_dtheta, q.n.front(), q.n.back());
   for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
 
-  write_h5(ctx, op, r, *at_c, q);
+  auto where = [&](const stability::ModeLocation& w) {
+    char b[256];
+    std::snprintf(b, sizeof b, "velocity centroid %.3g d below the surface, %.3g of its norm within %g d; %s centroid %.3g d, %.3g within",
+                  w.velocity.centroid, w.velocity.top_fraction, op.branches.surface_depth,
+                  p.physics.kind == model::Kind::compressible ? "phi'" : "p'", w.scalar.centroid, w.scalar.top_fraction);
+    return std::string(b);
+  };
+  std::printf("mode at theta_c, k_c: %s\n", where(where_c).c_str());
+  if (op.branches.ranks > 0) {
+    std::printf("branches (rank j = j-th rightmost physical eigenvalue; %d angles in [%.4f, %.4f] deg, %d k): %zu cross zero\n",
+                op.branches.angles, r.lo, op.theta_max, op.branches.k_grid, br.crossings.size());
+    for (const auto& c : br.crossings)
+      std::printf("branch %d: theta_c = %.4f deg (bracket [%.4f, %.4f]), k_c = %.4g 1/d, lambda_c/h = %.4g, frequency = %.4g, "
+                  "growth %.3e at the bracket's upper end; %s\n",
+                  c.rank, c.theta_c, c.lo, c.hi, c.k_c, 2 * M_PI / (c.k_c * h), c.frequency, c.growth, where(c.where).c_str());
+    int most = 0;
+    for (std::size_t a = 0; a < br.bands.size(); ++a) most = std::max(most, br.bands[a]);
+    if (most > 1) std::printf("note: rank 1 has up to %d disjoint unstable k-bands on the scan grid (branches in distinct k-ranges)\n", most);
+  }
+  {
+    std::printf("oblique/downslope at theta_c (k_x =");
+    for (double x : op.oblique_kx) std::printf(" %g", x);
+    std::printf("; k_y = 0 and k_c):\n");
+    for (std::size_t i = 0; i < ob.points.size(); ++i) {
+      const auto& pt = ob.points[i];
+      std::printf("  kx = %-8.4g ky = %-8.4g %-10s Re sigma %s  frozen criterion %s\n", pt.kx, pt.ky,
+                  stability::verdict_name(pt.verdict).c_str(),
+                  pt.verdict == Verdict::ill_posed ? "(none)" : (std::to_string(pt.sigma.real()) + (pt.converged ? "" : " (unconverged)")).c_str(),
+                  ob.criterion[i] == stability::Criterion::ill_posed ? "ill-posed" : ob.criterion[i] == stability::Criterion::well_posed ? "well-posed" : "unknown");
+    }
+    std::printf("oblique verdict: %s\n", ob.frozen_ill_posed ? "ill-posed" : stability::verdict_name(ob.verdict).c_str());
+    std::printf("stripes the first instability: %s\n",
+                !ob.beaten ? "yes (no k_x != 0 point tried grows faster)"
+                : ob.frozen_ill_posed || ob.verdict == Verdict::ill_posed ? "no: the problem is ill-posed at k_x != 0 (unbounded short-wave growth)"
+                : "no: a k_x != 0 mode grows faster");
+  }
+  for (const auto& n : neutral) {
+    if (std::isfinite(n.theta_c))
+      std::printf("neutral: h = %g d, theta_c = %.4f deg, k_c = %.4g 1/d, lambda_c/h = %.4g\n", n.depth, n.theta_c, n.k_c,
+                  2 * M_PI / (n.k_c * n.depth));
+    else
+      std::printf("neutral: h = %g d, no theta_c: %s\n", n.depth, n.why.c_str());
+  }
+
+  write_h5(ctx, op, r, *at_c, q, br, where_c, ob, neutral);
   if (!ctx.csv_path.empty()) {
     io::Csv csv(ctx.csv_path, {"theta", "max_growth_rate", "k_max", "at_edge", "verdict"});
     for (const auto& m : r.history) csv.row({m.theta, m.growth, m.k, m.at_edge ? 1.0 : 0.0}, {stability::verdict_name(m.verdict)});

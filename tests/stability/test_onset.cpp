@@ -7,6 +7,8 @@
 
 #include "stripes/io/error.hpp"
 #include "stripes/stability/onset.hpp"
+#include "newtonian_exact.hpp"
+#include "stripes/stability/location.hpp"
 #include "support.hpp"
 
 namespace stripes {
@@ -107,6 +109,114 @@ TEST(Onset, WidthAdmitsOnlyItsModes) {
   EXPECT_EQ(q.n_first, best);
   EXPECT_DOUBLE_EQ(q.growth_first, gbest);
   EXPECT_GT(q.growth_first, 0.0);
+}
+
+TEST(Onset, LocationOfAnExactStreakMode) {
+  // The Newtonian film's streak modes at k_x = 0 are u' = sin(a z), a = (2n+1)π/(2h), v' = w' = 0
+  // (docs/model.md §6.1). With ζ = h − z: centroid of sin² = h/2 − 1/(2a²h), and the fraction of
+  // ∫ sin² within δ of the surface = (δ/2 + sin(2a(h − δ))/(4a)) / (h/2).
+  const auto ph = test::newtonian_film(20.0, 10.0, 0.5);
+  const double h = ph.depth, nu = ph.eta / ph.phi_const, k = 0.5, delta = 3.0;
+  const auto s = test::solved(ph, 32, column::Map::linear);
+  const auto ev = test::qz(s, 0.0, k);
+  for (int n : {0, 2}) {
+    const double exact = test::streak_rate(n, k, h, nu);
+    const stability::Eigenpair* e = nullptr;
+    for (const auto& x : ev)
+      if (!e || std::abs(x.sigma - exact) < std::abs(e->sigma - exact)) e = &x;
+    ASSERT_NE(e, nullptr);
+    ASSERT_LT(std::abs(e->sigma - exact), 1e-8 * std::abs(exact));
+    const auto loc = stability::locate(*s.m, e->q, delta, 4001);
+    const double a = (2 * n + 1) * M_PI / (2 * h);
+    const double centroid = h / 2 - 1 / (2 * a * a * h);
+    const double top = (delta / 2 + std::sin(2 * a * (h - delta)) / (4 * a)) / (h / 2);
+    std::printf("streak n = %d: centroid %.6f (exact %.6f), top fraction %.6f (exact %.6f)\n", n, loc.velocity.centroid, centroid,
+                loc.velocity.top_fraction, top);
+    EXPECT_NEAR(loc.velocity.centroid, centroid, 1e-4 * h);
+    EXPECT_NEAR(loc.velocity.top_fraction, top, 1e-4);
+    EXPECT_LT(loc.scalar.norm, 1e-16 * loc.velocity.norm);  // p' = 0 but for round-off
+  }
+}
+
+TEST(Onset, ModelIIsDampedAtKx0) {
+  // docs/model.md §12: at k_x = 0 model I's roll problem is Stokes flow with the secant viscosity
+  // and the streak operator is damped when μ' > 0, so every eigenvalue has Re σ < 0, at any angle.
+  for (double theta : {22.0, 26.0, 30.0}) {
+    auto ph = test::glass_beads(model::Kind::incompressible, theta, 20.0);
+    ph.dilatancy = nullptr;
+    ph.phi_const = 0.6;
+    const auto s = test::solved(ph, 32, column::Map::sqrt_surface);
+    for (double k : {0.1, 1.0, 4.0}) {
+      double right = -1e300;
+      for (const auto& e : test::qz(s, 0.0, k))
+        if (std::abs(e.sigma) < 1e7) right = std::max(right, e.sigma.real());
+      std::printf("model I, %.0f deg, k = %.1f: rightmost finite Re sigma %.6e\n", theta, k, right);
+      EXPECT_LT(right, 0.0);
+    }
+  }
+}
+
+TEST(Onset, ObliqueModesOfModelC) {
+  // Model C is ill-posed in the downslope direction iff μ_b < 2 − 7μ/3 (docs/model.md §10.3, the
+  // x–z plane holds the worst direction): with μ_b = 0 the stripes are never the first instability;
+  // with μ_b = 1 (> 2 − 7 tan 30°/3 = 0.65) the frozen criterion is well-posed in every direction.
+  // (An oblique direction with |k_x| << |k_y| can be well-posed even at μ_b = 0: not asserted.)
+  const double theta = 30.0, bound = 2 - 7 * std::tan(theta * M_PI / 180) / 3;
+  for (double mu_b : {0.0, 1.0}) {
+    auto v = test::verdicts(test::dense_c(theta, mu_b), kDegrees);
+    const auto o = stability::oblique(*v.d, 0.9, 0.0, {0.2});
+    ASSERT_EQ(o.points.size(), 2u);
+    EXPECT_EQ(o.points[0].kx, 0.2);
+    EXPECT_EQ(o.points[0].ky, 0.0);
+    EXPECT_EQ(o.points[1].ky, 0.9);
+    for (std::size_t i = 0; i < o.points.size(); ++i)
+      std::printf("mu_b = %g: (%g, %g) %s %.4e criterion %d\n", mu_b, o.points[i].kx, o.points[i].ky,
+                  stability::verdict_name(o.points[i].verdict).c_str(), o.points[i].sigma.real(), static_cast<int>(o.criterion[i]));
+    if (mu_b < bound) {
+      EXPECT_EQ(o.criterion[0], stability::Criterion::ill_posed);
+    } else {
+      for (const auto c : o.criterion) EXPECT_EQ(c, stability::Criterion::well_posed);
+    }
+    EXPECT_EQ(o.frozen_ill_posed, mu_b < bound);
+    if (mu_b < bound) EXPECT_TRUE(o.beaten);
+    // beaten otherwise means exactly: a converged k_x != 0 mode grows faster than the stripe (0 here).
+    bool faster = false;
+    for (const auto& p : o.points) faster = faster || (p.converged && p.verdict != Verdict::ill_posed && p.sigma.real() > 0.0);
+    if (!(mu_b < bound)) EXPECT_EQ(o.beaten, faster || o.verdict == Verdict::ill_posed);
+  }
+}
+
+TEST(Onset, RefusesIllPosedBeforeUnstable) {
+  // prl2009's cubic μ(I): model I is stable on the rising branch at k_x = 0 (§12) and ill-posed on
+  // the falling one (docs/model.md §11). A family that follows the rising root below 37.3° and the
+  // falling root above it turns ill-posed before it turns unstable: the search must say so and name
+  // an ill-posed angle within one tolerance above 37.3°. (No uniform base state of one law reaches
+  // this at k_x = 0 by itself: the branch must change; see docs/onset.md.)
+  const double swap = 37.3;
+  const std::vector<int> ladder{25, 32, 41, 52};
+  auto at = [&](double theta_deg) {
+    auto ph = test::glass_beads(model::Kind::incompressible, theta_deg, 16.0);
+    ph.friction = rheology::make_polynomial({0.38, 0.33, 0.0, -0.03}, {0.0, 3.0});
+    ph.dilatancy = rheology::make_quadratic_dilatancy(0.6, -0.12, 0.01, {0.0, 3.0});
+    auto v = std::make_shared<test::Verdicts>(
+        test::verdicts(ph, ladder, column::Map::sqrt_surface, theta_deg < swap ? "rising" : "falling"));
+    return std::shared_ptr<const stability::Dispersion>(v, v->d.get());
+  };
+  stability::OnsetSettings s;
+  s.k_min = 0.1, s.k_max = 1.0, s.k_grid = 2, s.theta_tol = 0.05;
+  try {
+    stability::find_onset(at, 36.5, 38.0, s);
+    FAIL() << "ill-posed before unstable was expected";
+  } catch (const io::NoSolution& e) {
+    const std::string m = e.what();
+    std::printf("%s\n", m.c_str());
+    const auto at_from = m.find("ill-posed from theta = ");
+    ASSERT_NE(m.find("ill-posed before unstable"), std::string::npos) << m;
+    ASSERT_NE(at_from, std::string::npos) << m;
+    const double from = std::stod(m.substr(at_from + 23));
+    EXPECT_GE(from, swap);
+    EXPECT_LE(from, swap + s.theta_tol);
+  }
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "stripes/stability/dispersion.hpp"
+#include "stripes/stability/location.hpp"
 
 namespace stripes::stability {
 
@@ -82,5 +83,60 @@ struct Quantised {
 };
 // The modes n_nearest − span .. n_nearest + span (n >= 1) at angle θ (just above θ_c).
 Quantised quantise(const Dispersion& d, double k_c, double width, int span);
+
+// Several branches. Rank j at one (θ, k) is the j-th rightmost converged physical eigenvalue
+// (Im σ >= 0: at k_x = 0 a pair counts once), taken only where the point's leading candidate is
+// usable (rank 1 is then that candidate); branch j's growth is g_j(θ) = max over the scan's k-grid
+// of Re σ_j, and it crosses where g_j turns positive. g_j <= g_1 at every k, so rank j > 1 crosses
+// at or above θ_c. A second branch unstable in another k-band than the first (one unstable mode
+// per k) shows as a second positive band of rank 1 (`bands`), not as rank 2.
+struct BranchSettings {
+  int ranks = 3;               // ranks scanned
+  int angles = 7;              // scan angles, uniform from the bracket's stable end to θ_max
+  int k_grid = 13;             // log k-grid of the scan on [k_min, k_max] of OnsetSettings
+  int steps = 5;               // bisections of each crossing's bracket
+  double surface_depth = 3.0;  // δ of Location::top_fraction [d]
+};
+
+struct RankedPoint {
+  double theta = NAN, k = NAN;
+  std::vector<cplx> sigma;  // rank 1, 2, … (fewer where fewer are physical; empty: none usable)
+  int degree = 0;
+};
+
+struct BranchCrossing {
+  int rank = 0;
+  double theta_c = NAN, lo = NAN, hi = NAN;  // interpolated zero of g_j and its bracket
+  double k_c = NAN, growth = NAN, frequency = NAN;  // at hi: argmax over k of Re σ_j
+  ModeLocation where;  // of the rank-j eigenvector at (hi, k_c)
+  int degree = 0;
+};
+
+struct Branches {
+  std::vector<RankedPoint> map;  // the scan: every (θ, k) evaluated, θ in scan order
+  std::vector<int> bands;        // per scan angle: disjoint k-bands with Re σ_1 > 0 on the grid
+  std::vector<double> band_theta;
+  std::vector<BranchCrossing> crossings;  // every rank that crosses in the range, rank ascending
+};
+
+// The rank-ordered physical eigenvalues at (θ, k) (k_x = 0).
+RankedPoint ranked(const Dispersion& d, double theta, double k, int ranks);
+// The eigenvector of rank j (1-based) at p and where it lives.
+ModeLocation locate_rank(const Dispersion& d, const RankedPoint& p, int rank, double surface_depth);
+
+Branches find_branches(const DispersionAt& at, double theta_lo, double theta_hi, const OnsetSettings& s,
+                       const BranchSettings& b);
+
+// Oblique and downslope modes (k_x != 0) at one angle: is the stripe the first instability?
+struct Oblique {
+  std::vector<Point> points;         // (k_x, 0) and (k_x, k_y) for each k_x
+  std::vector<Criterion> criterion;  // the frozen-coefficient criterion of each point's direction
+  Verdict verdict = Verdict::unresolved;  // summarise(points)
+  bool frozen_ill_posed = false;    // some direction is ill-posed by the frozen analysis
+  int fastest = -1;                 // the usable point of largest Re σ (-1: none)
+  // Some k_x != 0 point grows faster than `growth` (the stripe's), or the problem is ill-posed there.
+  bool beaten = false;
+};
+Oblique oblique(const Dispersion& d, double ky, double growth, const std::vector<double>& kx);
 
 }  // namespace stripes::stability
