@@ -130,30 +130,41 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
 
   // The scan: one row per (theta, k, rank) with a physical eigenvalue.
   std::vector<double> mt, mk, mg, mf;
-  std::vector<long long> mr;
+  std::vector<long long> mr, mo;
   for (const auto& pt : br.map)
-    for (std::size_t j = 0; j < pt.sigma.size(); ++j)
-      mt.push_back(pt.theta), mk.push_back(pt.k), mr.push_back(static_cast<long long>(j + 1)),
-          mg.push_back(pt.sigma[j].real()), mf.push_back(pt.sigma[j].imag());
+    for (int fam = 0; fam < 2; ++fam)
+      for (std::size_t j = 0; j < pt.family[fam].size(); ++j)
+        mt.push_back(pt.theta), mk.push_back(pt.k), mr.push_back(static_cast<long long>(j + 1)), mo.push_back(fam),
+            mg.push_back(pt.family[fam][j].real()), mf.push_back(pt.family[fam][j].imag());
+  std::vector<double> lt, lk, lg;
+  for (const auto& pt : br.map) lt.push_back(pt.theta), lk.push_back(pt.k), lg.push_back(pt.usable ? pt.leading : NAN);
   f.group("/onset/map");
-  f.write("/onset/map/theta", mt, "deg", "angle of the branch scan (one row per theta, k, rank)");
+  f.write("/onset/map/theta", mt, "deg", "angle of the branch scan (one row per theta, k, family, rank)");
   f.write("/onset/map/k", mk, "1/d", "cross-slope wavenumber k_y (k_x = 0)");
-  f.write("/onset/map/rank", mr, "1", "j: the j-th rightmost converged physical eigenvalue (Im sigma >= 0)");
-  f.write("/onset/map/growth_rate", mg, "sqrt(g/d)", "Re sigma of rank j");
-  f.write("/onset/map/frequency", mf, "sqrt(g/d)", "Im sigma of rank j");
+  f.write("/onset/map/oscillatory", mo, "1", "family: 0 stationary (real sigma), 1 oscillatory (Im sigma > 0)");
+  f.write("/onset/map/rank", mr, "1", "j: the j-th rightmost converged physical eigenvalue of its family");
+  f.write("/onset/map/growth_rate", mg, "sqrt(g/d)", "Re sigma");
+  f.write("/onset/map/frequency", mf, "sqrt(g/d)", "Im sigma");
+  f.group("/onset/grid");
+  f.write("/onset/grid/theta", lt, "deg", "angle of the scan (one row per theta, k)");
+  f.write("/onset/grid/k", lk, "1/d", "cross-slope wavenumber k_y");
+  f.write("/onset/grid/growth_rate", lg, "sqrt(g/d)", "Re sigma of the leading candidate where it is a converged physical mode (else NaN)");
   f.write("/onset/map/band_theta", br.band_theta, "deg", "the scan angles");
   std::vector<long long> nb(br.bands.begin(), br.bands.end());
   f.write("/onset/map/bands", nb, "1", "disjoint k-bands of the scan grid with Re sigma_1 > 0, per scan angle");
   std::vector<double> bt, blo, bhi, bk, bg, bf, bcv, btv, bcs, bts;
-  std::vector<long long> brk;
+  std::vector<long long> brk, bos, bed;
   for (const auto& c : br.crossings) {
+    bos.push_back(c.oscillatory), bed.push_back(c.at_edge);
     brk.push_back(c.rank), bt.push_back(c.theta_c), blo.push_back(c.lo), bhi.push_back(c.hi), bk.push_back(c.k_c);
     bg.push_back(c.growth), bf.push_back(c.frequency);
     bcv.push_back(c.where.velocity.centroid), btv.push_back(c.where.velocity.top_fraction);
     bcs.push_back(c.where.scalar.centroid), bts.push_back(c.where.scalar.top_fraction);
   }
   f.group("/onset/branches");
-  f.write("/onset/branches/rank", brk, "1", "rank j of the branch that crosses zero in the range");
+  f.write("/onset/branches/oscillatory", bos, "1", "family of the branch: 0 stationary, 1 oscillatory");
+  f.write("/onset/branches/rank", brk, "1", "rank j of the branch within its family");
+  f.write("/onset/branches/at_edge", bed, "1", "1 when k_c sits at an end of the scan's k-grid");
   f.write("/onset/branches/theta_c", bt, "deg", "its neutral angle (zero of g_j interpolated in the bracket)");
   f.write("/onset/branches/bracket_lo", blo, "deg", "g_j <= 0 here");
   f.write("/onset/branches/bracket_hi", bhi, "deg", "g_j > 0 here");
@@ -220,12 +231,13 @@ int run(Context& ctx) {
                              io::positive());
     op.width_span = static_cast<int>(o.integer("-width_span", "modes tried either side of the n nearest k_c", 3, io::int_in(0, 1000)));
     auto& b = op.branches;
-    b.ranks = static_cast<int>(o.integer("-branches", "ranks of the branch scan (j-th rightmost physical eigenvalue); 0: no scan", 3,
+    b.ranks = static_cast<int>(o.integer("-branches", "ranks per family (stationary, oscillatory) of the branch scan; 0: no scan", 2,
                                          io::int_in(0, 20)));
-    b.angles = static_cast<int>(o.integer("-branch_angles", "angles of the branch scan, from the bracket's stable end to theta_max", 7,
+    b.angles = static_cast<int>(o.integer("-branch_angles", "angles of the branch scan, uniform on [theta_min, theta_max]", 9,
                                           io::int_in(2, 1000)));
-    b.k_grid = static_cast<int>(o.integer("-branch_k_num", "points of the branch scan's log k-grid on [k_min, k_max]", 13,
-                                          io::int_in(2, 10000)));
+    b.k_min = o.real("-branch_k_min", "smallest wavenumber of the branch scan [1/d]", 0.02, io::positive());
+    b.k_max = o.real("-branch_k_max", "largest wavenumber of the branch scan [1/d]", 10.0, io::positive());
+    b.k_grid = static_cast<int>(o.integer("-branch_k_num", "points of the branch scan's log k-grid", 15, io::int_in(2, 10000)));
     b.steps = static_cast<int>(o.integer("-branch_steps", "bisections of each branch's crossing", 5, io::int_in(0, 60)));
     b.surface_depth = o.real("-surface_depth", "surface layer of the mode-location metric: fraction of the norm within this of the surface [d]",
                              3.0, io::positive());
@@ -253,11 +265,12 @@ int run(Context& ctx) {
   const auto above = at_angle(p, op.spectral, r.theta_c + op.width_dtheta);
   const auto q = stability::quantise(*above->d, r.k_c, op.width, op.width_span);
   stability::Branches br;
-  if (op.branches.ranks > 0) br = stability::find_branches(at, r.lo, op.theta_max, os, op.branches);
+  if (op.branches.ranks > 0) br = stability::find_branches(at, op.theta_min, op.theta_max, op.branches);
   stability::ModeLocation where_c;
-  {
-    const auto pc = stability::ranked(*at_c->d, r.theta_c, r.k_c, 1);
-    if (!pc.sigma.empty()) where_c = stability::locate_rank(*at_c->d, pc, 1, op.branches.surface_depth);
+  try {
+    where_c = stability::locate_point(*at_c->d, at_c->d->at(0.0, r.k_c), op.branches.surface_depth);
+  } catch (const std::invalid_argument&) {
+    // no candidate at k_c: the location stays NaN
   }
   const auto ob = stability::oblique(*at_c->d, r.k_c, r.at_c.growth, op.oblique_kx);
   std::vector<NeutralPoint> neutral;
@@ -317,12 +330,14 @@ int run(Context& ctx) {
   };
   std::printf("mode at theta_c, k_c: %s\n", where(where_c).c_str());
   if (op.branches.ranks > 0) {
-    std::printf("branches (rank j = j-th rightmost physical eigenvalue; %d angles in [%.4f, %.4f] deg, %d k): %zu cross zero\n",
-                op.branches.angles, r.lo, op.theta_max, op.branches.k_grid, br.crossings.size());
+    std::printf("branches (family stationary/oscillatory, rank j within it; %d angles in [%g, %g] deg, %d k in [%g, %g]): "
+                "%zu cross zero\n", op.branches.angles, op.theta_min, op.theta_max, op.branches.k_grid, op.branches.k_min,
+                op.branches.k_max, br.crossings.size());
     for (const auto& c : br.crossings)
-      std::printf("branch %d: theta_c = %.4f deg (bracket [%.4f, %.4f]), k_c = %.4g 1/d, lambda_c/h = %.4g, frequency = %.4g, "
+      std::printf("branch %s %d: theta_c = %.4f deg (bracket [%.4f, %.4f]), k_c = %.4g 1/d%s, lambda_c/h = %.4g, frequency = %.4g, "
                   "growth %.3e at the bracket's upper end; %s\n",
-                  c.rank, c.theta_c, c.lo, c.hi, c.k_c, 2 * M_PI / (c.k_c * h), c.frequency, c.growth, where(c.where).c_str());
+                  c.oscillatory ? "oscillatory" : "stationary", c.rank, c.theta_c, c.lo, c.hi, c.k_c, c.at_edge ? " (EDGE)" : "",
+                  2 * M_PI / (c.k_c * h), c.frequency, c.growth, where(c.where).c_str());
     int most = 0;
     for (std::size_t a = 0; a < br.bands.size(); ++a) most = std::max(most, br.bands[a]);
     if (most > 1) std::printf("note: rank 1 has up to %d disjoint unstable k-bands on the scan grid (branches in distinct k-ranges)\n", most);

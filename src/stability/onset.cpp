@@ -248,125 +248,119 @@ RankedPoint ranked(const Dispersion& d, double theta, double k, int ranks) {
   r.theta = theta, r.k = k;
   const Point p = d.at(0.0, k);
   if (!usable(p)) return r;
-  r.degree = p.degree;
-  r.sigma.push_back(p.sigma);
+  r.usable = true, r.degree = p.degree, r.leading = p.sigma.real();
   const int i = level_of(d, p.degree);
-  if (i < 1 || i >= d.ladder().levels() || ranks < 2) return r;
   Spectrum sp;
   try {
     sp = d.spectrum(i, 0.0, k);
   } catch (const std::exception&) {
-    return r;  // the leading mode stands; no deeper ranks
+    r.usable = false;
+    return r;
   }
-  // At k_x = 0 the problem is real: one of each pair (Im σ >= 0), a real root once.
   const double tol = 1e-8 * std::max(1.0, std::abs(p.sigma));
   for (const auto& e : sp.eig) {  // rightmost first
-    if (static_cast<int>(r.sigma.size()) >= ranks) break;
     if (e.cls != Class::physical || e.sigma.imag() < -tol) continue;
+    const int f = e.sigma.imag() > tol ? 1 : 0;
+    auto& list = r.family[f];
+    if (static_cast<int>(list.size()) >= ranks) continue;
     bool seen = false;
-    for (const cplx c : r.sigma) seen = seen || std::abs(c - e.sigma) <= tol || std::abs(c - std::conj(e.sigma)) <= tol;
-    if (!seen) r.sigma.push_back(e.sigma);
+    for (const cplx c : list) seen = seen || std::abs(c - e.sigma) <= tol;
+    if (!seen) list.push_back(f == 0 ? cplx(e.sigma.real(), 0.0) : e.sigma);
   }
   return r;
 }
 
-ModeLocation locate_rank(const Dispersion& d, const RankedPoint& p, int rank, double surface_depth) {
-  if (rank < 1 || rank > static_cast<int>(p.sigma.size())) throw std::invalid_argument("locate_rank: no such rank");
+ModeLocation locate_rank(const Dispersion& d, const RankedPoint& p, int family, int rank, double surface_depth) {
+  const auto& list = p.family[family];
+  if (rank < 1 || rank > static_cast<int>(list.size())) throw std::invalid_argument("locate_rank: no such rank");
   Point pt;
-  pt.kx = 0.0, pt.ky = p.k, pt.sigma = p.sigma[rank - 1], pt.degree = p.degree;
-  const Eigenpair e = d.mode(pt);
+  pt.kx = 0.0, pt.ky = p.k, pt.sigma = list[rank - 1], pt.degree = p.degree;
+  return locate_point(d, pt, surface_depth);
+}
+
+ModeLocation locate_point(const Dispersion& d, const Point& p, double surface_depth) {
+  const Eigenpair e = d.mode(p);
   return locate(*d.ladder().level(level_of(d, p.degree)).model, e.q, surface_depth);
 }
 
-Branches find_branches(const DispersionAt& at, double theta_lo, double theta_hi, const OnsetSettings& s,
-                       const BranchSettings& b) {
+Branches find_branches(const DispersionAt& at, double theta_lo, double theta_hi, const BranchSettings& b) {
   Branches out;
   const int nk = std::max(2, b.k_grid), na = std::max(2, b.angles), J = std::max(1, b.ranks);
   std::vector<double> ks(nk);
-  for (int i = 0; i < nk; ++i) ks[i] = std::exp(std::log(s.k_min) + (std::log(s.k_max) - std::log(s.k_min)) * i / (nk - 1));
-  auto rank_growth = [](const std::vector<RankedPoint>& row, int j, int* arg) {
+  for (int i = 0; i < nk; ++i) ks[i] = std::exp(std::log(b.k_min) + (std::log(b.k_max) - std::log(b.k_min)) * i / (nk - 1));
+  auto growth = [](const std::vector<RankedPoint>& row, int f, int j, int* arg) {
     double g = kNone;
-    for (int i = 0; i < static_cast<int>(row.size()); ++i)
-      if (static_cast<int>(row[i].sigma.size()) > j && row[i].sigma[j].real() > g) g = row[i].sigma[j].real(), *arg = i;
+    for (int i = 0; i < static_cast<int>(row.size()); ++i) {
+      const auto& l = row[i].family[f];
+      if (static_cast<int>(l.size()) > j && l[j].real() > g) g = l[j].real(), *arg = i;
+    }
     return g;
   };
-  // One angle on the grid; `keep` adds it to the map.
-  auto scan = [&](double th, bool keep, std::shared_ptr<const Dispersion>* dk) {
+  auto scan = [&](double th, std::shared_ptr<const Dispersion>* dk) {
     const auto d = at(th);
     std::vector<RankedPoint> row;
     for (double k : ks) row.push_back(ranked(*d, th, k, J));
-    if (keep) {
-      out.map.insert(out.map.end(), row.begin(), row.end());
-      int bands = 0;
-      bool in = false;
-      for (const auto& r : row) {
-        const bool up = !r.sigma.empty() && r.sigma[0].real() > 0;
-        bands += up && !in;
-        in = up;
-      }
-      out.bands.push_back(bands), out.band_theta.push_back(th);
-    }
     if (dk) *dk = d;
     return row;
   };
-  std::vector<double> th(na);
+  std::vector<double> th;
   std::vector<std::vector<RankedPoint>> rows;
   for (int a = 0; a < na; ++a) {
-    th[a] = theta_lo + (theta_hi - theta_lo) * a / (na - 1);
+    const double t = theta_lo + (theta_hi - theta_lo) * a / (na - 1);
     try {
-      rows.push_back(scan(th[a], true, nullptr));
+      rows.push_back(scan(t, nullptr));
     } catch (const io::NoSolution&) {
       break;  // no steady flow from here up: the scan ends
     }
+    th.push_back(t);
+    out.map.insert(out.map.end(), rows.back().begin(), rows.back().end());
+    int bands = 0;
+    bool in = false;
+    for (const auto& r : rows.back()) {
+      const bool up = r.usable && r.leading > 0;
+      bands += up && !in;
+      in = up;
+    }
+    out.bands.push_back(bands), out.band_theta.push_back(t);
   }
-  for (int j = 0; j < J; ++j) {
-    int a = 1, arg = -1;
-    while (a < static_cast<int>(rows.size()) && !(rank_growth(rows[a], j, &arg) > 0 && !(rank_growth(rows[a - 1], j, &arg) > 0))) ++a;
-    if (a >= static_cast<int>(rows.size())) continue;
-    double lo = th[a - 1], hi = th[a];
-    double glo = rank_growth(rows[a - 1], j, &arg);
-    std::vector<RankedPoint> row_hi = rows[a];
-    std::shared_ptr<const Dispersion> d_hi;
-    for (int it = 0; it < b.steps; ++it) {
-      const double mid = (lo + hi) / 2;
-      std::shared_ptr<const Dispersion> dm;
-      auto row = scan(mid, false, &dm);
-      const double g = rank_growth(row, j, &arg);
-      if (g > 0)
-        hi = mid, row_hi = std::move(row), d_hi = dm;
-      else
-        lo = mid, glo = g;
+  const int na_done = static_cast<int>(rows.size());
+  for (int f = 0; f < 2; ++f)
+    for (int j = 0; j < J; ++j) {
+      int arg = -1, a = 1;
+      while (a < na_done && !(growth(rows[a], f, j, &arg) > 0 && !(growth(rows[a - 1], f, j, &arg) > 0))) ++a;
+      if (a >= na_done) continue;
+      double lo = th[a - 1], hi = th[a];
+      double glo = growth(rows[a - 1], f, j, &arg);
+      std::vector<RankedPoint> row_hi = rows[a];
+      std::shared_ptr<const Dispersion> d_hi;
+      for (int it = 0; it < b.steps; ++it) {
+        const double mid = (lo + hi) / 2;
+        std::shared_ptr<const Dispersion> dm;
+        auto row = scan(mid, &dm);
+        const double g = growth(row, f, j, &arg);
+        if (g > 0)
+          hi = mid, row_hi = std::move(row), d_hi = dm;
+        else
+          lo = mid, glo = g;
+      }
+      if (!d_hi) d_hi = at(hi);
+      const double ghi = growth(row_hi, f, j, &arg);
+      BranchCrossing c;
+      c.oscillatory = f == 1, c.rank = j + 1, c.lo = lo, c.hi = hi;
+      c.theta_c = std::isfinite(glo) && glo < 0 ? lo - glo * (hi - lo) / (ghi - glo) : hi;
+      const RankedPoint& best = row_hi[arg];
+      const cplx sg = best.family[f][j];
+      c.k_c = best.k, c.growth = sg.real(), c.frequency = sg.imag(), c.degree = best.degree;
+      c.at_edge = arg == 0 || arg == nk - 1;
+      try {
+        c.where = locate_rank(*d_hi, best, f, j + 1, b.surface_depth);
+      } catch (const std::exception&) {
+        // no eigenvector: the location stays NaN
+      }
+      out.crossings.push_back(c);
     }
-    if (!d_hi) d_hi = at(hi);
-    const double ghi = rank_growth(row_hi, j, &arg);
-    BranchCrossing c;
-    c.rank = j + 1, c.lo = lo, c.hi = hi;
-    c.theta_c = std::isfinite(glo) && glo < 0 ? lo - glo * (hi - lo) / (ghi - glo) : hi;
-    // k_c: golden section in ln k on rank j about its best grid point, at hi.
-    const double r = (std::sqrt(5.0) - 1) / 2;
-    auto gj = [&](double lk) {
-      const RankedPoint p = ranked(*d_hi, hi, std::exp(lk), j + 1);
-      return static_cast<int>(p.sigma.size()) > j ? p.sigma[j].real() : kNone;
-    };
-    double la = std::log(ks[std::max(arg - 1, 0)]), lb = std::log(ks[std::min(arg + 1, nk - 1)]);
-    double lc = lb - r * (lb - la), le = la + r * (lb - la), gc = gj(lc), ge = gj(le);
-    while (lb - la > std::max(s.k_rtol, 1e-2)) {
-      if (gc >= ge)
-        lb = le, le = lc, ge = gc, lc = lb - r * (lb - la), gc = gj(lc);
-      else
-        la = lc, lc = le, gc = ge, le = la + r * (lb - la), ge = gj(le);
-    }
-    RankedPoint best = row_hi[arg];
-    const RankedPoint pc = ranked(*d_hi, hi, std::exp((la + lb) / 2), j + 1);
-    if (static_cast<int>(pc.sigma.size()) > j && pc.sigma[j].real() > best.sigma[j].real()) best = pc;
-    c.k_c = best.k, c.growth = best.sigma[j].real(), c.frequency = best.sigma[j].imag(), c.degree = best.degree;
-    try {
-      c.where = locate_rank(*d_hi, best, j + 1, b.surface_depth);
-    } catch (const std::exception&) {
-      // no eigenvector: the location stays NaN
-    }
-    out.crossings.push_back(c);
-  }
+  std::sort(out.crossings.begin(), out.crossings.end(),
+            [](const BranchCrossing& x, const BranchCrossing& y) { return x.theta_c < y.theta_c; });
   return out;
 }
 

@@ -219,5 +219,48 @@ TEST(Onset, RefusesIllPosedBeforeUnstable) {
   }
 }
 
+// The physical eigenvalues with Im σ > 1e-6 at k (k_x = 0), by agreement of two degrees computed
+// here with QZ alone (no classification): the largest Re σ among those within tol of a partner.
+double oscillatory_growth(double theta, double k) {
+  const auto a = test::solved(test::dense_c(theta), 32, column::Map::sqrt_surface);
+  const auto b = test::solved(test::dense_c(theta), 41, column::Map::sqrt_surface);
+  const auto ea = test::qz(a, 0.0, k), eb = test::qz(b, 0.0, k);
+  double best = -1e300;
+  for (const auto& x : ea) {
+    if (!(x.sigma.imag() > 1e-6) || std::abs(x.sigma) > 1e3) continue;
+    for (const auto& y : eb)
+      if (std::abs(x.sigma - y.sigma) < 1e-6 * std::max(1.0, std::abs(x.sigma))) best = std::max(best, x.sigma.real());
+  }
+  return best;
+}
+
+TEST(Onset, ReportsBothBranches) {
+  // jop2006 model C (Φ = 0.65 − 0.3 I, h = 20): a stationary stripe mode crosses first, then a
+  // long-wave oscillatory mode in another k-band (docs/onset.md, "Branches").
+  stability::BranchSettings b;
+  b.ranks = 1, b.angles = 3, b.k_min = 0.05, b.k_max = 3.0, b.k_grid = 8, b.steps = 3;
+  const auto br = stability::find_branches(dense_c_at(), 29.6, 30.8, b);
+  for (const auto& c : br.crossings)
+    std::printf("%s %d: theta_c %.4f [%.4f, %.4f], k_c %.4f, sigma %.4e %+.4ei, centroid %.3f, top %.3f\n",
+                c.oscillatory ? "oscillatory" : "stationary", c.rank, c.theta_c, c.lo, c.hi, c.k_c, c.growth, c.frequency,
+                c.where.velocity.centroid, c.where.velocity.top_fraction);
+  ASSERT_EQ(br.crossings.size(), 2u);
+  const auto& st = br.crossings[0].oscillatory ? br.crossings[1] : br.crossings[0];
+  const auto& os = br.crossings[0].oscillatory ? br.crossings[0] : br.crossings[1];
+  EXPECT_FALSE(st.oscillatory);
+  EXPECT_TRUE(os.oscillatory);
+  EXPECT_EQ(st.frequency, 0.0);
+  EXPECT_GT(os.frequency, 0.0);
+  EXPECT_LT(st.theta_c, os.theta_c);  // the stripe mode first
+  EXPECT_LT(os.k_c, st.k_c);          // the oscillatory one at longer waves
+  // Independently (QZ at two degrees, no classification): the oscillatory branch grows at its
+  // bracket's upper end at k_c and not at its lower end.
+  EXPECT_GT(oscillatory_growth(os.hi, os.k_c), 0.0);
+  EXPECT_LT(oscillatory_growth(os.lo, os.k_c), 0.0);
+  // The stripe mode sits in the surface layer, the oscillatory one fills more of the depth.
+  EXPECT_GT(st.where.velocity.top_fraction, 0.5);
+  EXPECT_GT(os.where.velocity.centroid, st.where.velocity.centroid);
+}
+
 }  // namespace
 }  // namespace stripes

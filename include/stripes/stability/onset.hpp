@@ -84,48 +84,55 @@ struct Quantised {
 // The modes n_nearest − span .. n_nearest + span (n >= 1) at angle θ (just above θ_c).
 Quantised quantise(const Dispersion& d, double k_c, double width, int span);
 
-// Several branches. Rank j at one (θ, k) is the j-th rightmost converged physical eigenvalue
-// (Im σ >= 0: at k_x = 0 a pair counts once), taken only where the point's leading candidate is
-// usable (rank 1 is then that candidate); branch j's growth is g_j(θ) = max over the scan's k-grid
-// of Re σ_j, and it crosses where g_j turns positive. g_j <= g_1 at every k, so rank j > 1 crosses
-// at or above θ_c. A second branch unstable in another k-band than the first (one unstable mode
-// per k) shows as a second positive band of rank 1 (`bands`), not as rank 2.
+// Several branches. At k_x = 0 the problem is real: an eigenvalue is real (a stationary mode) or one
+// of a pair (an oscillatory one, Im σ > 0 kept). A branch is (family, rank j): the j-th rightmost
+// converged physical eigenvalue of its family, taken only where the point's leading candidate is
+// usable; its growth is g(θ) = max over the scan's k-grid of its Re σ, and it crosses where g turns
+// positive. Two families in distinct k-bands (one unstable mode per k) are thus two branches; two
+// branches of one family at the same k are ranks 1 and 2. `bands` counts, per scan angle, the
+// disjoint k-bands where the leading mode grows.
 struct BranchSettings {
-  int ranks = 3;               // ranks scanned
-  int angles = 7;              // scan angles, uniform from the bracket's stable end to θ_max
-  int k_grid = 13;             // log k-grid of the scan on [k_min, k_max] of OnsetSettings
+  int ranks = 2;               // ranks scanned per family
+  int angles = 9;              // scan angles, uniform on the search range [θ_min, θ_max]
+  double k_min = 0.02, k_max = 10.0;  // the scan's log k-grid [1/d]
+  int k_grid = 15;
   int steps = 5;               // bisections of each crossing's bracket
   double surface_depth = 3.0;  // δ of Location::top_fraction [d]
 };
 
 struct RankedPoint {
   double theta = NAN, k = NAN;
-  std::vector<cplx> sigma;  // rank 1, 2, … (fewer where fewer are physical; empty: none usable)
+  std::vector<cplx> family[2];  // [0] stationary (real σ), [1] oscillatory (Im σ > 0); rightmost first
+  bool usable = false;          // the leading candidate is a converged physical mode
   int degree = 0;
+  double leading = NAN;         // Re σ of the leading candidate (usable points)
 };
 
 struct BranchCrossing {
+  bool oscillatory = false;
   int rank = 0;
-  double theta_c = NAN, lo = NAN, hi = NAN;  // interpolated zero of g_j and its bracket
-  double k_c = NAN, growth = NAN, frequency = NAN;  // at hi: argmax over k of Re σ_j
-  ModeLocation where;  // of the rank-j eigenvector at (hi, k_c)
+  double theta_c = NAN, lo = NAN, hi = NAN;  // interpolated zero of g and its bracket
+  double k_c = NAN, growth = NAN, frequency = NAN;  // at hi: argmax over k of its Re σ
+  bool at_edge = false;  // k_c at an end of the scan's k-grid
+  ModeLocation where;    // of its eigenvector at (hi, k_c)
   int degree = 0;
 };
 
 struct Branches {
-  std::vector<RankedPoint> map;  // the scan: every (θ, k) evaluated, θ in scan order
-  std::vector<int> bands;        // per scan angle: disjoint k-bands with Re σ_1 > 0 on the grid
+  std::vector<RankedPoint> map;  // the scan: every (θ, k) evaluated, θ ascending
+  std::vector<int> bands;        // per scan angle
   std::vector<double> band_theta;
-  std::vector<BranchCrossing> crossings;  // every rank that crosses in the range, rank ascending
+  std::vector<BranchCrossing> crossings;  // in order of θ_c
 };
 
-// The rank-ordered physical eigenvalues at (θ, k) (k_x = 0).
+// The physical eigenvalues at (θ, k) (k_x = 0), by family, at most `ranks` each.
 RankedPoint ranked(const Dispersion& d, double theta, double k, int ranks);
-// The eigenvector of rank j (1-based) at p and where it lives.
-ModeLocation locate_rank(const Dispersion& d, const RankedPoint& p, int rank, double surface_depth);
+// The eigenvector of p's candidate and where it lives (throws std::invalid_argument: no candidate).
+ModeLocation locate_point(const Dispersion& d, const Point& p, double surface_depth);
+// The eigenvector of (family, rank) (rank 1-based) at p and where it lives.
+ModeLocation locate_rank(const Dispersion& d, const RankedPoint& p, int family, int rank, double surface_depth);
 
-Branches find_branches(const DispersionAt& at, double theta_lo, double theta_hi, const OnsetSettings& s,
-                       const BranchSettings& b);
+Branches find_branches(const DispersionAt& at, double theta_lo, double theta_hi, const BranchSettings& b);
 
 // Oblique and downslope modes (k_x != 0) at one angle: is the stripe the first instability?
 struct Oblique {

@@ -1,0 +1,26 @@
+#!/bin/sh
+# Rebuilds the onset data of this folder (docs/onset.md, notebooks/onset.ipynb): the jop2006 onset at
+# h = 20 with its branch scan and oblique check, the neutral curve theta_c(h), the switch-off runs
+# (dilatancy slope, mu_b, model I, the non-monotonic prl2009 law) and the DEM-fitted rheology's
+# prediction (prediction.csv). Cost: about 1 CPU minute per onset search (one core, 2026-12-16).
+# Usage: cases/onset/make.sh [path/to/stripes]   (from the repository root)
+set -e
+BIN=${1:-build/bin/stripes}
+D=cases/onset
+export OMP_NUM_THREADS=1
+# The known case: jop2006 model C, Phi = 0.65 - 0.3 I, mu_b = 0, h = 20.
+JOP="cases/jop2006.yaml -flow_depth 20 -rheology_phi_max 0.65 -rheology_phi_slope 0.3"
+"$BIN" onset $JOP -onset_theta_min 29 -onset_theta_max 30.8 -output $D/jop_h20.h5
+# Neutral curve: the whole search at each depth (no branch scan).
+"$BIN" onset $JOP -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 -onset_oblique_kx 0.2 \
+  -onset_depths 10,15,30 -output $D/jop_neutral.h5
+# Switch-off: the dilatancy slope, mu_b.
+"$BIN" onset $JOP -rheology_phi_slope 0.2 -onset_theta_min 27 -onset_theta_max 31.5 -onset_branches 0 \
+  -onset_oblique_kx 0.2 -output $D/jop_slope02.h5
+"$BIN" onset $JOP -rheology_mu_b 1.0 -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 \
+  -onset_oblique_kx 0.2 -output $D/jop_mub1.h5
+# Model I: no onset (docs/model.md §12): the growth rate on a (theta, k) grid.
+for th in 22 25 28 30; do
+  "$BIN" dispersion $JOP -flow_model I -flow_theta $th -dispersion_k_min 0.05 -dispersion_k_max 10 \
+    -dispersion_k_num 12 -output $D/modelI_$th.h5
+done
