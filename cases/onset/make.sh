@@ -15,8 +15,8 @@ JOP="cases/jop2006.yaml -flow_depth 20 -rheology_phi_max 0.65 -rheology_phi_slop
 "$BIN" onset $JOP -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 -onset_oblique_kx 0.2 \
   -onset_depths 10,15,30 -output $D/jop_neutral.h5
 # Switch-off: the dilatancy slope, mu_b.
-"$BIN" onset $JOP -rheology_phi_slope 0.2 -onset_theta_min 27 -onset_theta_max 31.5 -onset_branches 0 \
-  -onset_oblique_kx 0.2 -output $D/jop_slope02.h5
+"$BIN" onset $JOP -rheology_phi_slope 0.2 -onset_theta_min 29.5 -onset_theta_max 31.5 -onset_oblique_kx 0.2 \
+  -output $D/jop_slope02.h5
 "$BIN" onset $JOP -rheology_mu_b 1.0 -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 \
   -onset_oblique_kx 0.2 -output $D/jop_mub1.h5
 # Model I: no onset (docs/model.md §12): the growth rate on a (theta, k) grid.
@@ -24,3 +24,6 @@ for th in 22 25 28 30; do
   "$BIN" dispersion $JOP -flow_model I -flow_theta $th -dispersion_k_min 0.05 -dispersion_k_max 10 \
     -dispersion_k_num 12 -output $D/modelI_$th.h5
 done
+# The DEM-fitted rheology (cases/calibration): steady flows exist only below its turnover (25.7 deg).
+"$BIN" onset cases/calibration/dem_fitted.yaml -onset_theta_min 22.5 -onset_theta_max 25.6 -onset_branches 0 \
+  -output $D/dem_fitted.h5 || echo "dem_fitted: no onset (exit $?): prediction.csv is written by hand from the message"
