@@ -27,3 +27,6 @@ done
 # The DEM-fitted rheology (cases/calibration): steady flows exist only below its turnover (25.7 deg).
 "$BIN" onset cases/calibration/dem_fitted.yaml -onset_theta_min 22.5 -onset_theta_max 25.6 -onset_branches 0 \
   -output $D/dem_fitted.h5 || echo "dem_fitted: no onset (exit $?): prediction.csv is written by hand from the message"
+# The prl2009 placeholder (cubic mu, quadratic Phi), rising branch: no onset in the range (exit 3).
+"$BIN" onset cases/prl2009.yaml -onset_theta_min 30 -onset_theta_max 38.5 -onset_branches 0 -onset_oblique_kx 0.2 \
+  -output out/prl2009_onset.h5 || echo "prl2009: no onset in [30, 38.5] deg (exit $?)"
