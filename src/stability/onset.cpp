@@ -246,17 +246,11 @@ int level_of(const Dispersion& d, int degree) {
 RankedPoint ranked(const Dispersion& d, double theta, double k, int ranks) {
   RankedPoint r;
   r.theta = theta, r.k = k;
-  const Point p = d.at(0.0, k);
-  if (!usable(p)) return r;
+  std::vector<Spectrum> levels;  // the last is the spectrum at p.degree: no second QZ
+  const Point p = d.at(0.0, k, &levels);
+  if (!usable(p) || levels.empty() || levels.back().degree != p.degree) return r;
   r.usable = true, r.degree = p.degree, r.leading = p.sigma.real();
-  const int i = level_of(d, p.degree);
-  Spectrum sp;
-  try {
-    sp = d.spectrum(i, 0.0, k);
-  } catch (const std::exception&) {
-    r.usable = false;
-    return r;
-  }
+  const Spectrum& sp = levels.back();
   const double tol = 1e-8 * std::max(1.0, std::abs(p.sigma));
   for (const auto& e : sp.eig) {  // rightmost first
     if (e.cls != Class::physical || e.sigma.imag() < -tol) continue;
