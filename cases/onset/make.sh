@@ -2,7 +2,8 @@
 # Rebuilds the onset data of this folder (docs/onset.md, notebooks/onset.ipynb): the jop2006 onset at
 # h = 20 with its branch scan and oblique check, the neutral curve theta_c(h), the switch-off runs
 # (dilatancy slope, mu_b, model I, the non-monotonic prl2009 law) and the DEM-fitted rheology's
-# prediction (prediction.csv). Cost: about 1 CPU minute per onset search (one core, 2026-12-16).
+# prediction (prediction.csv, written by hand from the messages). Cost: 3.6 CPU minutes in all (one core,
+# 2026-12-16; 7.7 min wall on the shared 2-core machine).
 # Usage: cases/onset/make.sh [path/to/stripes]   (from the repository root)
 set -e
 BIN=${1:-build/bin/stripes}

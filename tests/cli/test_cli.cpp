@@ -240,7 +240,8 @@ TEST(Cli, OnsetRefusesARangeWithoutOnset) {
 TEST(Cli, OnsetPrintsItsHeadlines) {
   const std::string out = tmpdir() + "/onset.h5";
   const Out o = run("onset " + dense_c + " -onset_theta_min 29.5 -onset_theta_max 30.5 -onset_theta_tol 0.05 -onset_k_num 5"
-                    " -onset_k_rtol 1e-2 -onset_flat_steps 2 -onset_width_span 1 -output " + out);
+                    " -onset_k_rtol 1e-2 -onset_flat_steps 2 -onset_width_span 1 -onset_branch_angles 3 -onset_branch_k_num 5"
+                    " -onset_branch_steps 1 -onset_oblique_kx 0.2 -output " + out);
   ASSERT_EQ(o.rc, 0) << o.text;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(o.text, m, std::regex(R"(\ntheta_c = ([0-9.]+) deg\n)"))) << o.text;
@@ -255,6 +256,8 @@ TEST(Cli, OnsetPrintsItsHeadlines) {
   ASSERT_TRUE(std::regex_search(o.text, m, std::regex(R"(\nlambda_c/h = ([0-9.eE+-]+))"))) << o.text;
   EXPECT_NEAR(std::stod(m[1]), 2 * M_PI / (k_c * 20.0), 1e-5 * std::stod(m[1]));
   EXPECT_TRUE(std::regex_search(o.text, std::regex(R"(\nverdict at theta_c: (stable|unstable|unresolved))"))) << o.text;
+  // Model C with mu_b = 0 is ill-posed downslope (docs/model.md §10.3): never "the first instability".
+  EXPECT_NE(o.text.find("\noblique verdict: ill-posed\n"), std::string::npos) << o.text;
   // W = 120.15: the n nearest k_c is round(k_c W / 2π).
   ASSERT_TRUE(std::regex_search(o.text, m, std::regex(R"(n nearest k_c = ([0-9]+))"))) << o.text;
   EXPECT_EQ(std::stoi(m[1]), static_cast<int>(std::lround(k_c * 120.15 / (2 * M_PI))));
