@@ -129,7 +129,7 @@ Settings read_settings(const Context& ctx, const Problem& p) {
   s.degrees = resolutions(o.reals("-degrees", "Chebyshev degrees [-]", {8, 12, 16, 20, 24, 28, 40, 48, 64}, io::positive(), 64),
                           "degrees");
   s.cells = resolutions(o.reals("-cells", "fd2/fd4 numbers of cells [-]", {16, 32, 64, 128, 256}, io::positive(), 64), "cells");
-  s.k = o.reals("-k", "cross-slope wavenumbers k_y, k_x = 0 [1/d]", {0.1, 0.5, 1.5}, io::positive(), 64);
+  s.k = o.reals("-k", "cross-slope wavenumbers k_y, k_x = 0 [1/d]", {0.1, 0.5, 1.5}, io::wavenumber(1), 64);
   // Not higher: beyond ~32 the round-off of the collocation matrices (the sqrt map's most) costs more
   // than the truncation error gains (docs/numerics.md).
   s.reference = static_cast<int>(o.integer("-reference_degree", "Chebyshev degree of the certified reference (case map)",

@@ -219,8 +219,8 @@ int run(Context& ctx) {
     op.theta_min = o.real("-theta_min", "lower end of the angle range, expected stable [deg]", 25.0, io::in_open(0.0, 90.0));
     op.theta_max = o.real("-theta_max", "upper end of the angle range, expected unstable [deg]", 32.0, io::in_open(0.0, 90.0));
     os.theta_tol = o.real("-theta_tol", "bracket width that stops the angle search [deg]", 0.01, io::positive());
-    os.k_min = o.real("-k_min", "smallest cross-slope wavenumber searched [1/d]", 0.1, io::positive());
-    os.k_max = o.real("-k_max", "largest cross-slope wavenumber searched [1/d]", 10.0, io::positive());
+    os.k_min = o.real("-k_min", "smallest cross-slope wavenumber searched [1/d]", 0.1, io::wavenumber(1));
+    os.k_max = o.real("-k_max", "largest cross-slope wavenumber searched [1/d]", 10.0, io::wavenumber(1));
     os.k_grid = static_cast<int>(o.integer("-k_num", "points of the coarse log k-grid at each angle", 9, io::int_in(1, 10000)));
     os.k_rtol = o.real("-k_rtol", "golden-section stop: bracket width in ln k [-]", 1e-3, io::positive());
     os.flat_tol = o.real("-flat_tol", "k_c's range: where Re sigma at theta_c is within this of its max [sqrt(g/d)]", 1e-4,
@@ -235,14 +235,14 @@ int run(Context& ctx) {
                                          io::int_in(0, 20)));
     b.angles = static_cast<int>(o.integer("-branch_angles", "angles of the branch scan, uniform on [theta_min, theta_max]", 9,
                                           io::int_in(2, 1000)));
-    b.k_min = o.real("-branch_k_min", "smallest wavenumber of the branch scan [1/d]", 0.02, io::positive());
-    b.k_max = o.real("-branch_k_max", "largest wavenumber of the branch scan [1/d]", 10.0, io::positive());
+    b.k_min = o.real("-branch_k_min", "smallest wavenumber of the branch scan [1/d]", 0.02, io::wavenumber(1));
+    b.k_max = o.real("-branch_k_max", "largest wavenumber of the branch scan [1/d]", 10.0, io::wavenumber(1));
     b.k_grid = static_cast<int>(o.integer("-branch_k_num", "points of the branch scan's log k-grid", 15, io::int_in(2, 10000)));
     b.steps = static_cast<int>(o.integer("-branch_steps", "bisections of each branch's crossing", 5, io::int_in(0, 60)));
     b.surface_depth = o.real("-surface_depth", "surface layer of the mode-location metric: fraction of the norm within this of the surface [d]",
                              3.0, io::positive());
     op.oblique_kx = o.reals("-oblique_kx", "downslope wavenumbers checked at theta_c, at k_y = 0 and k_y = k_c [1/d]",
-                            {0.01, 0.05, 0.2, 1.0}, io::positive());
+                            {0.01, 0.05, 0.2, 1.0}, io::wavenumber(1));
     op.depths = o.reals("-depths", "depths of the neutral curve theta_c(h), each a whole search (empty: none) [d]", {}, io::positive());
     read_spectral(o, "onset_", p, op.spectral);
     o.end();

@@ -60,8 +60,8 @@ int run(Context& ctx) {
   int show, vectors;
   {
     io::Options o(ctx.comm, "spectrum_", "Spectrum at one wave vector");
-    kx = o.real("-kx", "downslope wavenumber k_x [1/d]", 0.0, io::any_real());
-    ky = o.real("-k", "cross-slope wavenumber k_y [1/d]", 1.0, io::non_negative());
+    kx = o.real("-kx", "downslope wavenumber k_x [1/d]", 0.0, io::wavenumber(0));
+    ky = o.real("-k", "cross-slope wavenumber k_y [1/d]", 1.0, io::wavenumber(2));
     show = static_cast<int>(o.integer("-show", "eigenvalues printed per resolution, rightmost first", 12, io::int_in(0, 100000)));
     vectors = static_cast<int>(o.integer("-vectors", "eigenvectors stored: the leading few physical eigenvalues", 4, io::int_in(0, 100)));
     read_spectral(o, "spectrum_", p, s);

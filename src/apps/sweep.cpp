@@ -20,17 +20,17 @@ std::vector<double> spaced_grid(double lo, double hi, int num, bool log) {
 SweepOptions read_sweep(const Context& ctx, const Problem& p) {
   SweepOptions s;
   io::Options o(ctx.comm, "dispersion_", "Dispersion sweep: growth rate vs wavenumber");
-  const double kmin = o.real("-k_min", "smallest cross-slope wavenumber k_y [1/d]", 0.01, io::positive());
-  const double kmax = o.real("-k_max", "largest cross-slope wavenumber k_y [1/d]", 3.0, io::positive());
+  const double kmin = o.real("-k_min", "smallest cross-slope wavenumber k_y [1/d]", 0.01, io::wavenumber(1));
+  const double kmax = o.real("-k_max", "largest cross-slope wavenumber k_y [1/d]", 3.0, io::wavenumber(1));
   const PetscInt num = o.integer("-k_num", "number of wavenumbers", 40, io::int_in(1, 100000));
   const std::string spacing = o.choice("-k_spacing", "k-grid spacing", {"log", "linear"}, "log");
-  s.kx = o.real("-kx", "downslope wavenumber k_x [1/d] (0: longitudinal rolls)", 0.0, io::any_real());
+  s.kx = o.real("-kx", "downslope wavenumber k_x [1/d] (0: longitudinal rolls)", 0.0, io::wavenumber(0));
   // The verdict needs every finite eigenvalue (the certificate that nothing lies to the right of
   // the leading mode): dense QZ. SLEPc's shift-and-invert sees only eigenvalues near its target.
   o.choice("-solver", "eigensolver of the verdicts: qz (dense LAPACK, the whole finite spectrum)", {"qz"}, "qz");
   read_spectral(o, "dispersion_", p, s.spectral);
   s.modes_k = o.reals("-modes_k", "wavenumbers at which to store the leading eigenmode [1/d] (default: fastest-growing)",
-                      {}, io::positive());
+                      {}, io::wavenumber(1));
   o.end();
   if (!(kmax > kmin) && num > 1)
     throw io::InputError("options -dispersion_k_min/-dispersion_k_max: values '" + io::format_number(kmin, 6) + "', '" +

@@ -112,6 +112,12 @@ RealCheck in_closed(double lo, double hi) {
 RealCheck positive() { return {[](double x) { return x > 0; }, "a positive number"}; }
 RealCheck non_negative() { return {[](double x) { return x >= 0; }, "a non-negative number"}; }
 RealCheck any_real() { return {[](double) { return true; }, "a real number"}; }
+RealCheck wavenumber(int sign) {
+  const double m = kMaxWavenumber;
+  if (sign == 1) return {[=](double x) { return x > 0 && x <= m; }, "a wavenumber in (0, " + fmt(m) + "] 1/d"};
+  if (sign == 2) return {[=](double x) { return x >= 0 && x <= m; }, "a wavenumber in [0, " + fmt(m) + "] 1/d"};
+  return {[=](double x) { return std::abs(x) <= m; }, "a wavenumber in [-" + fmt(m) + ", " + fmt(m) + "] 1/d"};
+}
 IntCheck int_at_least(PetscInt lo) {
   return {[=](PetscInt x) { return x >= lo; }, "an integer >= " + std::to_string(lo)};
 }

@@ -114,6 +114,9 @@ TEST(Config, BadValues) {
       {"base " + jop + " -flow_depth 1e-400", "", {"-flow_depth", "below the smallest double"}},
       {"base " + jop + " -flow_depth inf", "", {"-flow_depth", "not a number"}},
       {"dispersion " + jop + " -dispersion_auto yes", "", {"-dispersion_auto", "not a boolean"}},
+      // issue 12 row 5: a wavenumber whose k^2 overflows was a LAPACK failure per point (spectrum: exit 4)
+      {"dispersion " + jop + " -dispersion_kx 1e200", "", {"-dispersion_kx", "a wavenumber in [-1e+10, 1e+10] 1/d"}},
+      {"spectrum " + jop + " -spectrum_k 1e200", "", {"-spectrum_k", "a wavenumber in [0, 1e+10] 1/d"}},
       {"base " + jop + " -options_file /dev/null", "", {"-options_file", "not accepted"}},
       {"dem frob " + jop, "", {"unknown subcommand 'dem frob'", "base, run"}},
       // An unknown key is found wherever it stands (a PETSc 3.18 quirk once hid one, see case.cpp).

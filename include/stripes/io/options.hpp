@@ -36,6 +36,10 @@ RealCheck in_closed(double lo, double hi);  // lo <= x <= hi
 RealCheck positive();                       // x > 0
 RealCheck non_negative();                   // x >= 0
 RealCheck any_real();
+// Wavenumbers [1/d]: |k| <= kMaxWavenumber (a wave 1e-10 grain diameters long; far beyond it the
+// eigenproblem's k^2 terms overflow and LAPACK fails). `sign`: 0 any sign, +1 positive, 2 non-negative.
+inline constexpr double kMaxWavenumber = 1e10;
+RealCheck wavenumber(int sign);
 IntCheck int_at_least(PetscInt lo);
 IntCheck int_in(PetscInt lo, PetscInt hi);
 
