@@ -28,10 +28,12 @@ struct Context {
 using Run = int (*)(Context&);
 
 struct Command {
-  Command(std::string name, std::string summary, Run run, std::vector<std::string> prefixes);
+  // reads_result: the positional argument may be a result file (.h5), not loaded as a case
+  Command(std::string name, std::string summary, Run run, std::vector<std::string> prefixes, bool reads_result = false);
   std::string name, summary;
   Run run;
   std::vector<std::string> prefixes;
+  bool reads_result = false;
 };
 
 const std::vector<const Command*>& registry();

@@ -149,7 +149,9 @@ int main(int argc, char** argv) {
   std::array<Stamp, 2> before{};
   bool started = false;  // outputs are only ever removed after the command itself ran
   try {
-    if (!case_file.empty())
+    // a result file (`dem stripes run.h5`) is read by the command itself, not loaded as a case
+    const bool result_file = cmd->reads_result && case_file.size() > 3 && case_file.ends_with(".h5");
+    if (!case_file.empty() && !result_file)
       stripes::io::load_case(case_file, &pargc, &pa);
     else if (!ctx.help)
       throw stripes::io::InputError("no case file given; usage: stripes " + cmd->name +

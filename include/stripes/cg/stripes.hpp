@@ -1,0 +1,78 @@
+#pragma once
+// Longitudinal stripes in a coarse-grained y-z chute (`stripes dem stripes <run.h5>`,
+// docs/stripes_dem.md): per time block the cross-slope profiles of surface height h(y), surface
+// velocity u_s(y) and depth-averaged packing fraction phi(y); the amplitude of each lateral Fourier
+// mode n (wavelength ly/n) over time, its growth rate (least-squares slope of ln amplitude against
+// time), the dominant mode, and whether the fast regions are high and dense (the PRL's dense
+// regime) or low (the dilute one). Pure analysis of the block sums of an Accumulator.
+#include <string>
+#include <vector>
+
+#include "stripes/cg/fields.hpp"
+
+namespace stripes::cg {
+
+struct StripeSpec {
+  double z_base = 0;             // base top [d]: heights are measured from it
+  double surface_fraction = 0.5; // surface: highest z where phi reaches this fraction of the column's maximum
+  double surface_depth = 2.0;    // u_s: mass-weighted u_x over this depth below the surface [d]
+  int n_max = 6;                 // modes 1..n_max are candidates; n_max+1..3 n_max measure the noise
+  double t_from = 0;             // growth-rate fit window [sqrt(d/g)] (block mid-times)
+  double t_to = 1e300;
+  int last_blocks = 3;           // dominant mode and signs from the mean of the window's last blocks
+  double noise_factor = 3.0;     // stripes seen: dominant u_s amplitude > this times the noise rms
+};
+
+// Cross-slope profiles, one row of ny values per time block (row-major blocks x ny).
+struct StripeProfiles {
+  int blocks = 0, ny = 0;
+  double ly = 0;
+  std::vector<double> t;         // block mid-times [sqrt(d/g)]
+  std::vector<double> y;         // node positions [d]
+  std::vector<double> h;         // surface height above z_base [d]
+  std::vector<double> u_s;       // surface downslope velocity [sqrt(g d)]
+  std::vector<double> phi;       // depth-averaged packing fraction: mass / h
+  std::vector<double> mass;      // mass per area, integral of phi dz [rho_s d]
+};
+// From the blocks of a yz accumulator; t_first is the time of its first sample. Throws
+// std::invalid_argument on a z grid.
+StripeProfiles stripe_profiles(const Accumulator& a, double t_first, const StripeSpec& s);
+
+// Amplitude of mode n of a periodic profile f_j (j < ny, uniform): |2/ny sum f_j e^{-2 pi i n j/ny}|,
+// the amplitude A of A cos(2 pi n y/ly + phase).
+double mode_amplitude(const double* f, int ny, int n);
+
+struct RateFit {
+  double rate = 0, err = 0;      // slope of ln A against t and its standard error [sqrt(g/d)]
+  int points = 0;
+};
+// Least squares of ln a against t over the points with t in [t_from, t_to] and a > 0; err is the
+// slope's standard error from the residual scatter (0 with fewer than three points).
+RateFit fit_growth(const std::vector<double>& t, const std::vector<double>& a, double t_from, double t_to);
+
+struct FieldModes {
+  std::vector<double> amplitude; // blocks x n_max: mode n at column n - 1
+  std::vector<double> noise;     // per block: rms amplitude of the modes n_max+1..3 n_max
+  std::vector<RateFit> growth;   // per mode n = 1..n_max
+};
+
+struct StripeResult {
+  FieldModes h, u_s, phi;
+  std::vector<int> window;       // blocks inside the fit window
+  int dominant_n = 0;            // largest mean u_s amplitude over the window's last blocks
+  double lambda = 0, h_mean = 0, lambda_over_h = 0;
+  double u_mean = 0, phi_mean = 0;
+  double amplitude = 0, noise = 0;  // of u_s's dominant mode over the last blocks
+  RateFit growth;                // of u_s's dominant mode
+  bool seen = false;             // amplitude > noise_factor * noise
+  double corr_u_h = 0, corr_u_phi = 0;  // correlation over y of the modes 1..n_max of u_s with h, phi
+  std::string regime;            // dense (fast = high and dense), dilute (fast = low), mixed, none
+};
+StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s);
+
+// Whether a mean velocity series is steady over [t_from, t_to]: the least-squares slope times the
+// window length relative to the mean, against +-tolerance: accelerating / decelerating / steady.
+std::string flow_state(const std::vector<double>& t, const std::vector<double>& u, double t_from, double t_to,
+                       double tolerance, double* relative_change);
+
+}  // namespace stripes::cg

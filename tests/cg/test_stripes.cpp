@@ -1,0 +1,147 @@
+// The stripe analysis on synthetic coarse-grained chutes whose pattern is known: a layer of light
+// point masses (a jittered fine lattice, so the sums carry sampling noise) with surface height,
+// packing fraction and downslope velocity h0 + a e^{sigma t} cos(2 pi n y / ly), accumulated
+// through the ordinary cg::Accumulator on a y-z grid. The analysis must recover n, sigma, the
+// amplitudes and the sign of the correlations; a uniform layer must report no stripes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stripes/cg/stripes.hpp"
+#include "stripes/dem/setup.hpp"
+
+using namespace stripes;
+using namespace stripes::cg;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Pattern {
+  int n = 3;
+  double sigma = 0.05;                    // growth rate [sqrt(g/d)]
+  double h0 = 8, a_h = 0.2;               // surface height and its mode amplitude at t = 0 [d]
+  double phi0 = 0.5, a_phi = 0.01;
+  double u0 = 5, a_u = 0.1;               // u_x; a_u < 0: the fast regions are the low ones
+};
+
+constexpr double kLy = 48, kDy = 1, kDz = 0.25, kSampleDt = 1;
+constexpr int kSamples = 40, kBlock = 2;
+constexpr double kFine = 0.125;           // lattice of the point masses
+
+Accumulator synthetic(const Pattern& p, std::uint64_t seed) {
+  const Kernel kz(Kernel::Type::delta, kDz), ky(Kernel::Type::delta, kDy);
+  const Grid g = make_grid(Grid::Coords::yz, 1.0, kLy, 0.0, kDz, 61, 0.0, kDy, kz, ky);
+  Accumulator a(g, kz, ky, kBlock);
+  a.sample_dt = kSampleDt;
+  dem::Rng r(seed);
+  const double k = 2 * kPi * p.n / kLy;
+  for (int s = 0; s < kSamples; ++s) {
+    const double t = (s + 1) * kSampleDt, e = std::exp(p.sigma * t);
+    Frame f;
+    for (double y0 = 0.5 * kFine; y0 < kLy; y0 += kFine) {
+      const double y = y0 + r.uniform(-0.5, 0.5) * kFine, c = std::cos(k * y);
+      const double h = p.h0 + p.a_h * e * c, phi = p.phi0 + p.a_phi * e * c, u = p.u0 + p.a_u * e * c;
+      // a column of points of mass phi dy dz per unit x-length, the top one cut at h
+      for (double z = 0; z < h; z += kFine) {
+        const double dz = std::min(kFine, h - z);
+        f.grains.push_back({{0.5, y, z + 0.5 * dz + r.uniform(-0.5, 0.5) * dz},
+                            {u + r.uniform(-0.05, 0.05), 0, 0},
+                            {0, 0, 0},
+                            phi * kFine * dz,
+                            true});
+      }
+    }
+    a.add(f);
+  }
+  return a;
+}
+
+StripeResult analyse(const Accumulator& a, StripeSpec s = {}) {
+  return analyse_stripes(stripe_profiles(a, kSampleDt, s), s);
+}
+
+TEST(Stripes, ModeAmplitudeOfAPureCosineIsItsAmplitude) {
+  const int ny = 40;
+  std::vector<double> f(ny);
+  for (int j = 0; j < ny; ++j) f[j] = 2.0 + 0.3 * std::cos(2 * kPi * 3 * j / ny + 0.7) + 0.1 * std::sin(2 * kPi * 5 * j / ny);
+  EXPECT_NEAR(mode_amplitude(f.data(), ny, 3), 0.3, 1e-12);
+  EXPECT_NEAR(mode_amplitude(f.data(), ny, 5), 0.1, 1e-12);
+  EXPECT_NEAR(mode_amplitude(f.data(), ny, 1), 0.0, 1e-12);
+}
+
+TEST(Stripes, GrowthFitOfAnExponentialIsExactAndHonoursTheWindow) {
+  std::vector<double> t, a;
+  for (int i = 0; i < 20; ++i) t.push_back(i), a.push_back(i < 10 ? 0.1 * std::exp(0.2 * i) : 0.1 * std::exp(1.8));
+  const RateFit early = fit_growth(t, a, 0, 9);
+  EXPECT_EQ(early.points, 10);
+  EXPECT_NEAR(early.rate, 0.2, 1e-12);
+  EXPECT_NEAR(early.err, 0.0, 1e-9);
+  const RateFit late = fit_growth(t, a, 10, 19);  // saturated
+  EXPECT_NEAR(late.rate, 0.0, 1e-12);
+  const RateFit all = fit_growth(t, a, 0, 19);
+  EXPECT_GT(all.err, 0.005);  // a kinked curve is not an exponential: the error says so
+}
+
+TEST(Stripes, RecoversModeGrowthRateAndDenseRegimeOfASyntheticStripe) {
+  const Pattern p;
+  const StripeResult r = analyse(synthetic(p, 1));
+  EXPECT_EQ(r.dominant_n, p.n);
+  EXPECT_TRUE(r.seen);
+  EXPECT_EQ(r.regime, "dense");
+  EXPECT_GT(r.corr_u_h, 0.95);
+  EXPECT_GT(r.corr_u_phi, 0.95);
+  EXPECT_NEAR(r.lambda, kLy / p.n, 1e-12);
+  // the mean height of the last blocks is h0 (the mode averages out)
+  EXPECT_NEAR(r.h_mean, p.h0, 0.02);
+  EXPECT_NEAR(r.lambda_over_h, kLy / p.n / p.h0, 0.01);
+  for (const FieldModes* f : {&r.u_s, &r.h, &r.phi}) {
+    const RateFit& g = f->growth[p.n - 1];
+    EXPECT_EQ(g.points, kSamples / kBlock);
+    EXPECT_NEAR(g.rate, p.sigma, 0.03 * p.sigma) << (f == &r.u_s ? "u_s" : f == &r.h ? "h" : "phi") << " err " << g.err;
+    EXPECT_LT(std::fabs(g.rate - p.sigma), 4 * g.err + 1e-4);
+  }
+  EXPECT_NEAR(r.growth.rate, p.sigma, 0.03 * p.sigma);
+  // amplitude of h in the last block: a e^{sigma t} averaged over the block's samples, times the
+  // y hat kernel's transfer sinc^2(k dy / 2)
+  const int b = kSamples / kBlock - 1;
+  const double t0 = (b * kBlock + 1) * kSampleDt, t1 = t0 + kSampleDt;
+  const double mean_e = 0.5 * (std::exp(p.sigma * t0) + std::exp(p.sigma * t1));
+  const double x = kPi * p.n / kLy * kDy, transfer = std::pow(std::sin(x) / x, 2);
+  const int nm = StripeSpec{}.n_max;
+  EXPECT_NEAR(r.h.amplitude[b * nm + p.n - 1], p.a_h * mean_e * transfer, 0.02 * p.a_h * mean_e);
+  EXPECT_NEAR(r.u_s.amplitude[b * nm + p.n - 1], p.a_u * mean_e * transfer, 0.03 * p.a_u * mean_e);
+  // the other modes stay at the noise
+  EXPECT_LT(r.u_s.amplitude[b * nm + 0], 0.1 * r.u_s.amplitude[b * nm + p.n - 1]);
+}
+
+TEST(Stripes, FastLowRegionsAreTheDiluteRegime) {
+  Pattern p;
+  p.a_u = -p.a_u;
+  const StripeResult r = analyse(synthetic(p, 2));
+  EXPECT_TRUE(r.seen);
+  EXPECT_LT(r.corr_u_h, -0.95);
+  EXPECT_EQ(r.regime, "dilute");
+}
+
+TEST(Stripes, AUniformLayerHasNoStripes) {
+  Pattern p;
+  p.a_h = p.a_phi = p.a_u = 0;
+  const StripeResult r = analyse(synthetic(p, 3));
+  EXPECT_FALSE(r.seen);
+  EXPECT_EQ(r.regime, "none");
+  EXPECT_LT(r.amplitude, 3 * r.noise);
+  EXPECT_NEAR(r.h_mean, p.h0, 0.02);
+}
+
+TEST(Stripes, FlowStateFollowsTheMeanVelocity) {
+  std::vector<double> t, up, flat, down;
+  for (int i = 0; i <= 100; ++i) t.push_back(i), up.push_back(5 + 0.02 * i), flat.push_back(5), down.push_back(7 - 0.02 * i);
+  double rel = 0;
+  EXPECT_EQ(flow_state(t, up, 0, 100, 0.05, &rel), "accelerating");
+  EXPECT_NEAR(rel, 2.0 / 6.0, 1e-9);  // +2 over a mean of 6
+  EXPECT_EQ(flow_state(t, flat, 0, 100, 0.05, &rel), "steady");
+  EXPECT_EQ(flow_state(t, down, 0, 100, 0.05, &rel), "decelerating");
+}
+
+}  // namespace
