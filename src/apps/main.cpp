@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
     const bool result_file = cmd->reads_result && case_file.size() > 3 && case_file.ends_with(".h5");
     if (!case_file.empty() && !result_file)
       stripes::io::load_case(case_file, &pargc, &pa);
-    else if (!ctx.help)
+    else if (case_file.empty() && !ctx.help)
       throw stripes::io::InputError("no case file given; usage: stripes " + cmd->name +
                                     " <case.yaml> [-option value ...]");
     {
