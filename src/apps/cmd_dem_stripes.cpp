@@ -64,6 +64,7 @@ int stripes_fn(Context& ctx) {
   ctx.check_options(false);
   if (ctx.help || ctx.rank != 0) return 0;
   const std::string& in = ctx.case_file;
+  if (!in.ends_with(".h5")) throw io::InputError("'" + in + "' is not a run file: expected the .h5 output of `dem run`");
   if (!std::filesystem::exists(in)) throw io::InputError("run file '" + in + "' does not exist");
   io::H5File f(in, io::H5File::Mode::read);
   if (!f.exists("/cg/block_sums"))
@@ -92,7 +93,15 @@ int stripes_fn(Context& ctx) {
   double rel = 0;
   const double half_block = 0.5 * a.block() * a.sample_dt;
   const std::string state = cg::flow_state(st, ux, t0 - half_block, t1 + half_block, tol, &rel);
-  const double max_overlap = ov.empty() ? NAN : *std::max_element(ov.begin(), ov.end());
+  double u_first = NAN, u_last = NAN;
+  for (std::size_t i = 0; i < st.size() && i < ux.size(); ++i)
+    if (st[i] >= t0 - half_block && st[i] <= t1 + half_block) u_last = ux[i], u_first = std::isnan(u_first) ? ux[i] : u_first;
+  // the overlap rule matters where the result comes from: up to the window's last block
+  double max_overlap = 0, max_overlap_run = 0;
+  for (std::size_t i = 0; i < ov.size() && i < st.size(); ++i) {
+    max_overlap_run = std::max(max_overlap_run, ov[i]);
+    if (st[i] <= t1 + half_block) max_overlap = std::max(max_overlap, ov[i]);
+  }
   const auto frozen = f.read_integers("/final/frozen");
   const long grains = static_cast<long>(std::count(frozen.begin(), frozen.end(), 0LL));
   const double theta = std::atan2(a.gravity.x, -a.gravity.z) * 180.0 / 3.14159265358979323846;
@@ -120,8 +129,9 @@ int stripes_fn(Context& ctx) {
               "(corr(u_s, h) = %.2f, corr(u_s, phi) = %.2f)\n",
               r.seen ? "yes" : "no", r.amplitude, r.noise > 0 ? r.amplitude / r.noise : 0.0, r.noise,
               100 * r.amplitude / std::max(1e-300, std::fabs(r.u_mean)), r.u_mean, r.regime.c_str(), r.corr_u_h, r.corr_u_phi);
-  std::printf("flow: %s over the window (mean u_x changes by %+.1f%%); max overlap %.3g d\n", state.c_str(), 100 * rel,
-              max_overlap);
+  std::printf("flow: %s over the window (mean u_x changes by %+.1f%%, %.4g to %.4g); max sampled overlap %.3g d up to the "
+              "window's end, %.3g d in the whole run\n",
+              state.c_str(), 100 * rel, u_first, u_last, max_overlap, max_overlap_run);
 
   io::H5File w(ctx.output_path, io::H5File::Mode::create);
   io::write_provenance(w, {ctx.command, ctx.case_file});
@@ -166,6 +176,7 @@ int stripes_fn(Context& ctx) {
   w.attr(g, "ly", a.grid().ly);
   w.attr(g, "n_grains", static_cast<long long>(grains));
   w.attr(g, "max_overlap", max_overlap);
+  w.attr(g, "max_overlap_run", max_overlap_run);
   w.attr(g, "z_base", s.z_base);
   w.attr(g, "source", in);
   w.group("/series");

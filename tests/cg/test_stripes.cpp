@@ -145,3 +145,32 @@ TEST(Stripes, FlowStateFollowsTheMeanVelocity) {
 }
 
 }  // namespace
+
+// The command on a real (tiny, short) DEM run: a y-z run is analysed and gives the headline
+// lines and a CSV row; a z-only run and a case file are refused as bad input (exit 2).
+#include "../support/run_command.hpp"
+
+namespace {
+
+TEST(StripesCommand, AnalysesAYzRunAndRefusesOthers) {
+  const std::string d = stripes::test::tmpdir(), c = std::string(STRIPES_SOURCE_DIR) + "/cases/dem_tiny.yaml";
+  ASSERT_EQ(stripes::test::run("dem base " + c + " -output " + d + "/base.h5").rc, 0);
+  const std::string run = "dem run " + c + " -dem_base_file " + d + "/base.h5 -dem_t_end 3 -dem_threads 1 -cg_every 50 -cg_block_dt 0.5";
+  ASSERT_EQ(stripes::test::run(run + " -cg_coordinates yz -cg_dy 0.5 -cg_dz 0.5 -output " + d + "/yz.h5").rc, 0);
+  ASSERT_EQ(stripes::test::run(run + " -output " + d + "/z.h5").rc, 0);
+  const auto ok = stripes::test::run("dem stripes " + d + "/yz.h5 -stripes_n_max 2 -stripes_t_from 1 -output " + d +
+                                     "/s.h5 -csv " + d + "/s.csv");
+  ASSERT_EQ(ok.rc, 0) << ok.text;
+  EXPECT_NE(ok.text.find("dominant n = "), std::string::npos) << ok.text;
+  EXPECT_NE(ok.text.find("growth_rate = "), std::string::npos) << ok.text;
+  const std::string csv = stripes::test::slurp(d + "/s.csv");
+  EXPECT_EQ(csv.rfind("theta_deg,lx,ly,n_grains,kn,dt,t_end,max_overlap,flow_state,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("\n28,5,5,150,50000,"), std::string::npos) << csv;  // the tiny case's theta, box, grains, k_n
+  const auto z = stripes::test::run("dem stripes " + d + "/z.h5 -output " + d + "/s2.h5");
+  EXPECT_EQ(z.rc, 2) << z.text;
+  EXPECT_NE(z.text.find("-cg_coordinates yz"), std::string::npos) << z.text;
+  EXPECT_EQ(stripes::test::run("dem stripes " + c + " -output " + d + "/s3.h5").rc, 2);
+  std::filesystem::remove_all(d);
+}
+
+}  // namespace
