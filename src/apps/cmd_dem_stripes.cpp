@@ -39,7 +39,7 @@ void write_modes(io::H5File& f, const std::string& g, const std::string& name, c
   f.write(g + "/noise_" + name, m.noise, units, "rms amplitude of modes n_max+1..3 n_max of " + name + " per block");
   std::vector<double> r, e;
   for (const auto& x : m.growth) r.push_back(x.rate), e.push_back(x.err);
-  f.write(g + "/growth_rate_" + name, r, "sqrt(g/d)", "slope of ln amplitude of " + name + " against t, mode n = 1..n_max");
+  f.write(g + "/growth_rate_" + name, r, "sqrt(g/d)", "slope of ln(amplitude / mean) of " + name + " against t, mode n = 1..n_max");
   f.write(g + "/growth_rate_err_" + name, e, "sqrt(g/d)", "standard error of that slope");
 }
 
@@ -57,6 +57,8 @@ int stripes_fn(Context& ctx) {
                                              s.last_blocks, io::int_at_least(1)));
   s.noise_factor = o.real("-stripes_noise_factor", "stripes seen when the dominant u_s amplitude exceeds this times the noise rms",
                           s.noise_factor, io::positive());
+  s.min_modulation = o.real("-stripes_min_modulation", "stripes seen only when the dominant u_s amplitude is at least this fraction of the mean u_s",
+                            s.min_modulation, io::non_negative());
   const double tol = o.real("-stripes_flow_tolerance", "steady when the mean velocity changes by less than this fraction over the window",
                             0.05, io::positive());
   const long yz_every = o.integer("-stripes_yz_every", "also store the y-z phi and u_x of every n-th block (0: none)", 4, io::int_at_least(0));
@@ -125,10 +127,11 @@ int stripes_fn(Context& ctx) {
   }
   std::printf("dominant n = %d, lambda = %.4g d, lambda/h = %.3g (h = %.3g d), growth_rate = %.4g +- %.2g sqrt(g/d) (u_s)\n",
               r.dominant_n, r.lambda, r.lambda_over_h, r.h_mean, r.growth.rate, r.growth.err);
-  std::printf("stripes seen: %s (u_s amplitude %.3g = %.2g x noise %.3g, %.2g%% of u_s %.4g); regime: %s "
-              "(corr(u_s, h) = %.2f, corr(u_s, phi) = %.2f)\n",
+  std::printf("stripes seen: %s (u_s amplitude %.3g = %.2g x noise %.3g: %s; modulation %.2g%% of u_s %.4g, threshold %.2g%%); "
+              "regime: %s (corr(u_s, h) = %.2f, corr(u_s, phi) = %.2f)\n",
               r.seen ? "yes" : "no", r.amplitude, r.noise > 0 ? r.amplitude / r.noise : 0.0, r.noise,
-              100 * r.amplitude / std::max(1e-300, std::fabs(r.u_mean)), r.u_mean, r.regime.c_str(), r.corr_u_h, r.corr_u_phi);
+              r.above_noise ? "above the noise" : "at the noise", 100 * r.modulation, r.u_mean, 100 * s.min_modulation,
+              r.regime.c_str(), r.corr_u_h, r.corr_u_phi);
   std::printf("flow: %s over the window (mean u_x changes by %+.1f%%, %.4g to %.4g); max sampled overlap %.3g d up to the "
               "window's end, %.3g d in the whole run\n",
               state.c_str(), 100 * rel, u_first, u_last, max_overlap, max_overlap_run);
@@ -161,6 +164,9 @@ int stripes_fn(Context& ctx) {
   w.attr(g, "amplitude", r.amplitude);
   w.attr(g, "noise", r.noise);
   w.attr(g, "stripes_seen", static_cast<long long>(r.seen));
+  w.attr(g, "above_noise", static_cast<long long>(r.above_noise));
+  w.attr(g, "modulation", r.modulation);
+  w.attr(g, "min_modulation", s.min_modulation);
   w.attr(g, "corr_u_h", r.corr_u_h);
   w.attr(g, "corr_u_phi", r.corr_u_phi);
   w.attr(g, "regime", r.regime);

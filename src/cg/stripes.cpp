@@ -23,9 +23,11 @@ FieldModes modes_of(const std::vector<double>& f, int blocks, int ny, int n_max)
   FieldModes m;
   m.amplitude.resize(static_cast<std::size_t>(blocks) * n_max);
   m.noise.resize(blocks);
+  m.mean.assign(blocks, 0.0);
   const int top = std::min(3 * n_max, (ny - 1) / 2);
   for (int b = 0; b < blocks; ++b) {
     const double* row = f.data() + static_cast<std::size_t>(b) * ny;
+    for (int j = 0; j < ny; ++j) m.mean[b] += row[j] / ny;
     for (int n = 1; n <= n_max; ++n) m.amplitude[b * n_max + n - 1] = mode_amplitude(row, ny, n);
     double s = 0;
     int c = 0;
@@ -134,7 +136,7 @@ StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s) {
   for (FieldModes* f : {&r.h, &r.u_s, &r.phi})
     for (int n = 1; n <= s.n_max; ++n) {
       std::vector<double> a(p.blocks);
-      for (int b = 0; b < p.blocks; ++b) a[b] = f->amplitude[b * s.n_max + n - 1];
+      for (int b = 0; b < p.blocks; ++b) a[b] = f->amplitude[b * s.n_max + n - 1] / std::fabs(f->mean[b]);
       f->growth.push_back(fit_growth(p.t, a, s.t_from, s.t_to));
     }
   const int nl = std::min<int>(std::max(1, s.last_blocks), static_cast<int>(r.window.size()));
@@ -153,7 +155,9 @@ StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s) {
   r.lambda = p.ly / r.dominant_n;
   r.lambda_over_h = r.h_mean > 0 ? r.lambda / r.h_mean : 0.0;
   r.growth = r.u_s.growth[r.dominant_n - 1];
-  r.seen = r.amplitude > s.noise_factor * r.noise;
+  r.above_noise = r.amplitude > s.noise_factor * r.noise;
+  r.modulation = r.u_mean != 0 ? r.amplitude / std::fabs(r.u_mean) : 0.0;
+  r.seen = r.above_noise && r.modulation >= s.min_modulation;
   r.corr_u_h = mode_correlation(u, h, s.n_max);
   r.corr_u_phi = mode_correlation(u, phi, s.n_max);
   if (!r.seen) r.regime = "none";

@@ -23,6 +23,7 @@ struct Pattern {
   double h0 = 8, a_h = 0.2;               // surface height and its mode amplitude at t = 0 [d]
   double phi0 = 0.5, a_phi = 0.01;
   double u0 = 5, a_u = 0.1;               // u_x; a_u < 0: the fast regions are the low ones
+  double u_rate = 0;                      // the whole velocity field grows as e^{u_rate t}
 };
 
 constexpr double kLy = 48, kDy = 1, kDz = 0.25, kSampleDt = 1;
@@ -41,7 +42,7 @@ Accumulator synthetic(const Pattern& p, std::uint64_t seed) {
     Frame f;
     for (double y0 = 0.5 * kFine; y0 < kLy; y0 += kFine) {
       const double y = y0 + r.uniform(-0.5, 0.5) * kFine, c = std::cos(k * y);
-      const double h = p.h0 + p.a_h * e * c, phi = p.phi0 + p.a_phi * e * c, u = p.u0 + p.a_u * e * c;
+      const double h = p.h0 + p.a_h * e * c, phi = p.phi0 + p.a_phi * e * c, u = (p.u0 + p.a_u * e * c) * std::exp(p.u_rate * t);
       // a column of points of mass phi dy dz per unit x-length, the top one cut at h
       for (double z = 0; z < h; z += kFine) {
         const double dz = std::min(kFine, h - z);
@@ -122,6 +123,20 @@ TEST(Stripes, FastLowRegionsAreTheDiluteRegime) {
   EXPECT_TRUE(r.seen);
   EXPECT_LT(r.corr_u_h, -0.95);
   EXPECT_EQ(r.regime, "dilute");
+}
+
+TEST(Stripes, AnAcceleratingFlowsFixedModulationDoesNotGrow) {
+  Pattern p;
+  p.sigma = 0, p.a_h = p.a_phi = 0, p.a_u = 0.5, p.u_rate = 0.04;
+  const StripeResult r = analyse(synthetic(p, 4));
+  EXPECT_EQ(r.dominant_n, p.n);
+  EXPECT_TRUE(r.seen);
+  EXPECT_NEAR(r.modulation, p.a_u / p.u0 * 0.987, 0.005);  // the y kernel's transfer sinc^2(pi n dy / ly)
+  EXPECT_NEAR(r.growth.rate, 0.0, 0.002);
+  // while the absolute amplitude grows with the flow
+  const int nm = StripeSpec{}.n_max, last = kSamples / kBlock - 1;
+  const double ratio = r.u_s.amplitude[last * nm + p.n - 1] / r.u_s.amplitude[p.n - 1];
+  EXPECT_NEAR(std::log(ratio), p.u_rate * last * kBlock * kSampleDt, 0.02);
 }
 
 TEST(Stripes, AUniformLayerHasNoStripes) {

@@ -21,6 +21,7 @@ struct StripeSpec {
   double t_to = 1e300;
   int last_blocks = 3;           // dominant mode and signs from the mean of the window's last blocks
   double noise_factor = 3.0;     // stripes seen: dominant u_s amplitude > this times the noise rms
+  double min_modulation = 0.02;  // ... and at least this fraction of the mean u_s (the PRL's stripes: ~0.2)
 };
 
 // Cross-slope profiles, one row of ny values per time block (row-major blocks x ny).
@@ -53,7 +54,10 @@ RateFit fit_growth(const std::vector<double>& t, const std::vector<double>& a, d
 struct FieldModes {
   std::vector<double> amplitude; // blocks x n_max: mode n at column n - 1
   std::vector<double> noise;     // per block: rms amplitude of the modes n_max+1..3 n_max
-  std::vector<RateFit> growth;   // per mode n = 1..n_max
+  std::vector<double> mean;      // per block: the profile's mean
+  // per mode n = 1..n_max, of the relative amplitude amplitude / mean: in an accelerating flow the
+  // velocity's fluctuations grow with the velocity, which is no instability
+  std::vector<RateFit> growth;
 };
 
 struct StripeResult {
@@ -64,7 +68,9 @@ struct StripeResult {
   double u_mean = 0, phi_mean = 0;
   double amplitude = 0, noise = 0;  // of u_s's dominant mode over the last blocks
   RateFit growth;                // of u_s's dominant mode
-  bool seen = false;             // amplitude > noise_factor * noise
+  bool above_noise = false;      // amplitude > noise_factor * noise
+  bool seen = false;             // above the noise and modulation >= min_modulation
+  double modulation = 0;         // amplitude / mean u_s
   double corr_u_h = 0, corr_u_phi = 0;  // correlation over y of the modes 1..n_max of u_s with h, phi
   std::string regime;            // dense (fast = high and dense), dilute (fast = low), mixed, none
 };
