@@ -37,8 +37,11 @@ void write_modes(io::H5File& f, const std::string& g, const std::string& name, c
   f.write(g + "/amplitude_" + name, m.amplitude, units, "amplitude of mode n (column n-1) of " + name + " per block",
           blocks, n_max);
   f.write(g + "/noise_" + name, m.noise, units, "rms amplitude of modes n_max+1..3 n_max of " + name + " per block");
-  std::vector<double> r, e;
+  std::vector<double> r, e, ra, ea;
   for (const auto& x : m.growth) r.push_back(x.rate), e.push_back(x.err);
+  for (const auto& x : m.growth_abs) ra.push_back(x.rate), ea.push_back(x.err);
+  f.write(g + "/growth_rate_abs_" + name, ra, "sqrt(g/d)", "slope of ln amplitude of " + name + " against t, mode n = 1..n_max");
+  f.write(g + "/growth_rate_abs_err_" + name, ea, "sqrt(g/d)", "standard error of that slope");
   f.write(g + "/growth_rate_" + name, r, "sqrt(g/d)", "slope of ln(amplitude / mean) of " + name + " against t, mode n = 1..n_max");
   f.write(g + "/growth_rate_err_" + name, e, "sqrt(g/d)", "standard error of that slope");
 }
@@ -121,12 +124,15 @@ int stripes_fn(Context& ctx) {
           ap += r.phi.amplitude[b * s.n_max + n - 1] / nl;
     }
     const auto &gu = r.u_s.growth[n - 1], &gh = r.h.growth[n - 1], &gp = r.phi.growth[n - 1];
-    std::printf("mode n = %d: lambda = %.4g d; amplitude u_s %.3g, h %.3g d, phi %.3g; growth rate u_s %.4g +- %.2g, "
-                "h %.4g +- %.2g, phi %.4g +- %.2g\n",
-                n, p.ly / n, au, ah, ap, gu.rate, gu.err, gh.rate, gh.err, gp.rate, gp.err);
+    const auto& ga = r.u_s.growth_abs[n - 1];
+    std::printf("mode n = %d: lambda = %.4g d; amplitude u_s %.3g, h %.3g d, phi %.3g; growth rate (relative) u_s %.4g +- %.2g, "
+                "h %.4g +- %.2g, phi %.4g +- %.2g; of the u_s amplitude %.4g +- %.2g\n",
+                n, p.ly / n, au, ah, ap, gu.rate, gu.err, gh.rate, gh.err, gp.rate, gp.err, ga.rate, ga.err);
   }
-  std::printf("dominant n = %d, lambda = %.4g d, lambda/h = %.3g (h = %.3g d), growth_rate = %.4g +- %.2g sqrt(g/d) (u_s)\n",
-              r.dominant_n, r.lambda, r.lambda_over_h, r.h_mean, r.growth.rate, r.growth.err);
+  std::printf("dominant n = %d, lambda = %.4g d, lambda/h = %.3g (h = %.3g d), growth_rate = %.4g +- %.2g sqrt(g/d) "
+              "(u_s amplitude / mean u_s; of the amplitude itself %.4g +- %.2g)\n",
+              r.dominant_n, r.lambda, r.lambda_over_h, r.h_mean, r.growth.rate, r.growth.err, r.growth_abs.rate,
+              r.growth_abs.err);
   std::printf("stripes seen: %s (u_s amplitude %.3g = %.2g x noise %.3g: %s; modulation %.2g%% of u_s %.4g, threshold %.2g%%); "
               "regime: %s (corr(u_s, h) = %.2f, corr(u_s, phi) = %.2f)\n",
               r.seen ? "yes" : "no", r.amplitude, r.noise > 0 ? r.amplitude / r.noise : 0.0, r.noise,
@@ -161,6 +167,8 @@ int stripes_fn(Context& ctx) {
   w.attr(g, "phi_mean", r.phi_mean);
   w.attr(g, "growth_rate", r.growth.rate);
   w.attr(g, "growth_rate_err", r.growth.err);
+  w.attr(g, "growth_rate_abs", r.growth_abs.rate);
+  w.attr(g, "growth_rate_abs_err", r.growth_abs.err);
   w.attr(g, "amplitude", r.amplitude);
   w.attr(g, "noise", r.noise);
   w.attr(g, "stripes_seen", static_cast<long long>(r.seen));

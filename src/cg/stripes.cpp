@@ -135,9 +135,11 @@ StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s) {
   r.phi = modes_of(p.phi, p.blocks, p.ny, s.n_max);
   for (FieldModes* f : {&r.h, &r.u_s, &r.phi})
     for (int n = 1; n <= s.n_max; ++n) {
-      std::vector<double> a(p.blocks);
-      for (int b = 0; b < p.blocks; ++b) a[b] = f->amplitude[b * s.n_max + n - 1] / std::fabs(f->mean[b]);
-      f->growth.push_back(fit_growth(p.t, a, s.t_from, s.t_to));
+      std::vector<double> a(p.blocks), rel(p.blocks);
+      for (int b = 0; b < p.blocks; ++b)
+        a[b] = f->amplitude[b * s.n_max + n - 1], rel[b] = a[b] / std::fabs(f->mean[b]);
+      f->growth.push_back(fit_growth(p.t, rel, s.t_from, s.t_to));
+      f->growth_abs.push_back(fit_growth(p.t, a, s.t_from, s.t_to));
     }
   const int nl = std::min<int>(std::max(1, s.last_blocks), static_cast<int>(r.window.size()));
   const std::vector<int> last(r.window.end() - nl, r.window.end());
@@ -155,6 +157,7 @@ StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s) {
   r.lambda = p.ly / r.dominant_n;
   r.lambda_over_h = r.h_mean > 0 ? r.lambda / r.h_mean : 0.0;
   r.growth = r.u_s.growth[r.dominant_n - 1];
+  r.growth_abs = r.u_s.growth_abs[r.dominant_n - 1];
   r.above_noise = r.amplitude > s.noise_factor * r.noise;
   r.modulation = r.u_mean != 0 ? r.amplitude / std::fabs(r.u_mean) : 0.0;
   r.seen = r.above_noise && r.modulation >= s.min_modulation;

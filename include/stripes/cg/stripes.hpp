@@ -58,6 +58,7 @@ struct FieldModes {
   // per mode n = 1..n_max, of the relative amplitude amplitude / mean: in an accelerating flow the
   // velocity's fluctuations grow with the velocity, which is no instability
   std::vector<RateFit> growth;
+  std::vector<RateFit> growth_abs;  // of the amplitude itself
 };
 
 struct StripeResult {
@@ -67,7 +68,7 @@ struct StripeResult {
   double lambda = 0, h_mean = 0, lambda_over_h = 0;
   double u_mean = 0, phi_mean = 0;
   double amplitude = 0, noise = 0;  // of u_s's dominant mode over the last blocks
-  RateFit growth;                // of u_s's dominant mode
+  RateFit growth, growth_abs;    // of u_s's dominant mode (relative, absolute amplitude)
   bool above_noise = false;      // amplitude > noise_factor * noise
   bool seen = false;             // above the noise and modulation >= min_modulation
   double modulation = 0;         // amplitude / mean u_s
