@@ -1,0 +1,23 @@
+# The same chute with the PRL's downslope period 24.3 (x-period check) for the stripe sweep (issue 11): the PRL's contact law (dem_prl.yaml),
+# box 24.3 (downslope) x 60.075 (cross-slope, half the PRL's 120.15), 10 d of solid.
+# n = 10 lx ly / (pi/6) = 27881. theta and kn are set per run on the command line.
+dem:
+  lx: 24.3
+  ly: 60.075
+  theta: 37.0
+  kn: 5.0e4
+  e: 0.8
+  mu: 0.5
+  kt_ratio: 0.2857142857142857
+  gamma_t: 0.0
+  dt_fraction: 0.1
+  skin: 0.15
+  seed: 1
+  base_layer: 4.0
+  base_settle: 20.0
+  base_keep: 1.5
+  n: 27881
+  t_end: 200.0
+  series_dt: 0.5
+  checkpoint_dt: 10.0
+  progress: 30
