@@ -163,9 +163,12 @@ StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s) {
   r.seen = r.above_noise && r.modulation >= s.min_modulation;
   r.corr_u_h = mode_correlation(u, h, s.n_max);
   r.corr_u_phi = mode_correlation(u, phi, s.n_max);
+  // a correlation says something only well away from zero
+  constexpr double sign = 0.3;
   if (!r.seen) r.regime = "none";
-  else if (r.corr_u_h > 0 && r.corr_u_phi > 0) r.regime = "dense";
-  else if (r.corr_u_h < 0) r.regime = "dilute";
+  else if (r.corr_u_h > sign && r.corr_u_phi > sign) r.regime = "dense";
+  else if (r.corr_u_h < -sign) r.regime = "dilute";
+  else if (r.corr_u_h > sign) r.regime = "high";
   else r.regime = "mixed";
   return r;
 }

@@ -73,7 +73,9 @@ struct StripeResult {
   bool seen = false;             // above the noise and modulation >= min_modulation
   double modulation = 0;         // amplitude / mean u_s
   double corr_u_h = 0, corr_u_phi = 0;  // correlation over y of the modes 1..n_max of u_s with h, phi
-  std::string regime;            // dense (fast = high and dense), dilute (fast = low), mixed, none
+  // dense (fast = high and dense), dilute (fast = low), high (fast = high, density uncorrelated),
+  // mixed, none (no stripes); a correlation counts when |corr| > 0.3
+  std::string regime;
 };
 StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s);
 
