@@ -20,5 +20,6 @@ while read -r name run case theta kn tend from to; do
   "$bin" dem stripes "$run.h5" -stripes_t_from "$from" -stripes_t_to "$to" -output "$here/${name}_stripes.h5" \
     -csv "$name.csv" | tee "$name.stripes.txt"
 done < "$here/sweep.txt"
-# the summary: one header, one row per run
-{ head -1 "$(ls *.csv | head -1)"; for f in *.csv; do tail -n +2 "$f"; done; } > "$here/dem_sweep.csv"
+# the summary: one header, one row per analysis in the order of sweep.txt
+names=$(grep -v '^#' "$here/sweep.txt" | awk 'NF {print $1}')
+{ head -1 "$(echo "$names" | head -1).csv"; for n in $names; do tail -n +2 "$n.csv"; done; } > "$here/dem_sweep.csv"

@@ -223,7 +223,7 @@ int stripes_fn(Context& ctx) {
   w.commit();
   if (!ctx.csv_path.empty()) {
     io::Csv c(ctx.csv_path, {"theta_deg", "lx", "ly", "n_grains", "kn", "dt", "t_end", "max_overlap", "flow_state", "dominant_n",
-                             "lambda_over_h", "growth_rate", "growth_rate_err", "h_mean", "stripes_seen"});
+                             "lambda_over_h", "growth_rate", "growth_rate_err", "h_mean", "stripes_seen", "t_fit_from", "t_fit_to"});
     // a word (flow_state) sits mid-row: every field goes in as text, in the header's order
     auto num = [](double x) {
       char b[32];
@@ -232,7 +232,7 @@ int stripes_fn(Context& ctx) {
     };
     c.row({}, {num(theta), num(a.grid().lx), num(a.grid().ly), std::to_string(grains), num(kn), num(dt), num(t_end),
                num(max_overlap), state, std::to_string(r.dominant_n), num(r.lambda_over_h), num(r.growth.rate),
-               num(r.growth.err), num(r.h_mean), r.seen ? "1" : "0"});
+               num(r.growth.err), num(r.h_mean), r.seen ? "1" : "0", num(t0), num(t1)});
     c.commit();
   }
   std::printf("wrote %s\n", ctx.output_path.c_str());
