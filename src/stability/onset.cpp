@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "stripes/io/error.hpp"
 
@@ -233,6 +234,147 @@ Quantised quantise(const Dispersion& d, double k_c, double width, int span) {
     if (g > kNone && (q.n_first == 0 || g > q.growth_first)) q.n_first = n, q.growth_first = g;
   }
   return q;
+}
+
+namespace {
+int level_of(const Dispersion& d, int degree) {
+  const auto& g = d.ladder().degrees();
+  return static_cast<int>(std::find(g.begin(), g.end(), degree) - g.begin());
+}
+}  // namespace
+
+RankedPoint ranked(const Dispersion& d, double theta, double k, int ranks) {
+  RankedPoint r;
+  r.theta = theta, r.k = k;
+  std::vector<Spectrum> levels;  // the last is the spectrum at p.degree: no second QZ
+  const Point p = d.at(0.0, k, &levels);
+  if (!usable(p) || levels.empty() || levels.back().degree != p.degree) return r;
+  r.usable = true, r.degree = p.degree, r.leading = p.sigma.real();
+  const Spectrum& sp = levels.back();
+  const double tol = 1e-8 * std::max(1.0, std::abs(p.sigma));
+  for (const auto& e : sp.eig) {  // rightmost first
+    if (e.cls != Class::physical || e.sigma.imag() < -tol) continue;
+    const int f = e.sigma.imag() > tol ? 1 : 0;
+    auto& list = r.family[f];
+    if (static_cast<int>(list.size()) >= ranks) continue;
+    bool seen = false;
+    for (const cplx c : list) seen = seen || std::abs(c - e.sigma) <= tol;
+    if (!seen) list.push_back(f == 0 ? cplx(e.sigma.real(), 0.0) : e.sigma);
+  }
+  return r;
+}
+
+ModeLocation locate_rank(const Dispersion& d, const RankedPoint& p, int family, int rank, double surface_depth) {
+  const auto& list = p.family[family];
+  if (rank < 1 || rank > static_cast<int>(list.size())) throw std::invalid_argument("locate_rank: no such rank");
+  Point pt;
+  pt.kx = 0.0, pt.ky = p.k, pt.sigma = list[rank - 1], pt.degree = p.degree;
+  return locate_point(d, pt, surface_depth);
+}
+
+ModeLocation locate_point(const Dispersion& d, const Point& p, double surface_depth) {
+  const Eigenpair e = d.mode(p);
+  return locate(*d.ladder().level(level_of(d, p.degree)).model, e.q, surface_depth);
+}
+
+Branches find_branches(const DispersionAt& at, double theta_lo, double theta_hi, const BranchSettings& b) {
+  Branches out;
+  const int nk = std::max(2, b.k_grid), na = std::max(2, b.angles), J = std::max(1, b.ranks);
+  std::vector<double> ks(nk);
+  for (int i = 0; i < nk; ++i) ks[i] = std::exp(std::log(b.k_min) + (std::log(b.k_max) - std::log(b.k_min)) * i / (nk - 1));
+  auto growth = [](const std::vector<RankedPoint>& row, int f, int j, int* arg) {
+    double g = kNone;
+    for (int i = 0; i < static_cast<int>(row.size()); ++i) {
+      const auto& l = row[i].family[f];
+      if (static_cast<int>(l.size()) > j && l[j].real() > g) g = l[j].real(), *arg = i;
+    }
+    return g;
+  };
+  auto scan = [&](double th, std::shared_ptr<const Dispersion>* dk) {
+    const auto d = at(th);
+    std::vector<RankedPoint> row;
+    for (double k : ks) row.push_back(ranked(*d, th, k, J));
+    if (dk) *dk = d;
+    return row;
+  };
+  std::vector<double> th;
+  std::vector<std::vector<RankedPoint>> rows;
+  for (int a = 0; a < na; ++a) {
+    const double t = theta_lo + (theta_hi - theta_lo) * a / (na - 1);
+    try {
+      rows.push_back(scan(t, nullptr));
+    } catch (const io::NoSolution&) {
+      break;  // no steady flow from here up: the scan ends
+    }
+    th.push_back(t);
+    out.map.insert(out.map.end(), rows.back().begin(), rows.back().end());
+    int bands = 0;
+    bool in = false;
+    for (const auto& r : rows.back()) {
+      const bool up = r.usable && r.leading > 0;
+      bands += up && !in;
+      in = up;
+    }
+    out.bands.push_back(bands), out.band_theta.push_back(t);
+  }
+  const int na_done = static_cast<int>(rows.size());
+  for (int f = 0; f < 2; ++f)
+    for (int j = 0; j < J; ++j) {
+      int arg = -1, a = 1;
+      while (a < na_done && !(growth(rows[a], f, j, &arg) > 0 && !(growth(rows[a - 1], f, j, &arg) > 0))) ++a;
+      if (a >= na_done) continue;
+      double lo = th[a - 1], hi = th[a];
+      double glo = growth(rows[a - 1], f, j, &arg);
+      std::vector<RankedPoint> row_hi = rows[a];
+      std::shared_ptr<const Dispersion> d_hi;
+      for (int it = 0; it < b.steps; ++it) {
+        const double mid = (lo + hi) / 2;
+        std::shared_ptr<const Dispersion> dm;
+        auto row = scan(mid, &dm);
+        const double g = growth(row, f, j, &arg);
+        if (g > 0)
+          hi = mid, row_hi = std::move(row), d_hi = dm;
+        else
+          lo = mid, glo = g;
+      }
+      if (!d_hi) d_hi = at(hi);
+      const double ghi = growth(row_hi, f, j, &arg);
+      BranchCrossing c;
+      c.oscillatory = f == 1, c.rank = j + 1, c.lo = lo, c.hi = hi;
+      c.theta_c = std::isfinite(glo) && glo < 0 ? lo - glo * (hi - lo) / (ghi - glo) : hi;
+      const RankedPoint& best = row_hi[arg];
+      const cplx sg = best.family[f][j];
+      c.k_c = best.k, c.growth = sg.real(), c.frequency = sg.imag(), c.degree = best.degree;
+      c.at_edge = arg == 0 || arg == nk - 1;
+      try {
+        c.where = locate_rank(*d_hi, best, f, j + 1, b.surface_depth);
+      } catch (const std::exception&) {
+        // no eigenvector: the location stays NaN
+      }
+      out.crossings.push_back(c);
+    }
+  std::sort(out.crossings.begin(), out.crossings.end(),
+            [](const BranchCrossing& x, const BranchCrossing& y) { return x.theta_c < y.theta_c; });
+  return out;
+}
+
+Oblique oblique(const Dispersion& d, double ky, double growth, const std::vector<double>& kx) {
+  Oblique o;
+  for (double x : kx) {
+    if (x == 0.0) continue;
+    for (double y : {0.0, ky}) {
+      o.points.push_back(d.at(x, y));
+      o.criterion.push_back(d.local_criterion(x, y));
+      o.frozen_ill_posed = o.frozen_ill_posed || o.criterion.back() == Criterion::ill_posed;
+    }
+  }
+  const Summary sm = summarise(o.points);
+  o.verdict = sm.verdict;
+  for (int i = 0; i < static_cast<int>(o.points.size()); ++i)
+    if (usable(o.points[i]) && (o.fastest < 0 || o.points[i].sigma.real() > o.points[o.fastest].sigma.real())) o.fastest = i;
+  o.beaten = o.verdict == Verdict::ill_posed || o.frozen_ill_posed ||
+             (o.fastest >= 0 && o.points[o.fastest].sigma.real() > growth);
+  return o;
 }
 
 }  // namespace stripes::stability
