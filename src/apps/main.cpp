@@ -232,10 +232,12 @@ int main(int argc, char** argv) {
   bool started = false;  // outputs are only ever removed after the command itself ran
   std::unique_ptr<stripes::io::OutputLock> locks[2];
   try {
+    // a result file (`dem stripes run.h5`) is read by the command itself, not loaded as a case
+    const bool result_file = cmd->reads_result && case_file.size() > 3 && case_file.ends_with(".h5");
     if (case_file.empty() && !help)
       throw stripes::io::InputError("no case file given; usage: stripes " + cmd->name +
                                     " <case.yaml> [-option value ...]");
-    stripes::io::load_case(case_file, &pargc, &pa);
+    if (!result_file) stripes::io::load_case(case_file, &pargc, &pa);
     {
       stripes::io::Options o(ctx.comm, "", "Output");
       ctx.output_path = o.string("-output", "HDF5 result file", default_output(case_file, cmd->name));
