@@ -31,7 +31,7 @@ int run(Context& ctx) {
 }
 
 const Command reg{"base", "steady base state of the inclined layer (PETSc SNES)", &run,
-                  {"flow_", "rheology_", "column_", "base_"}};
+                  {"flow_", "rheology_", "column_", "base_"}, Outputs::h5_csv};
 
 }  // namespace
 }  // namespace stripes::apps

@@ -395,7 +395,7 @@ int run(Context& ctx) {
 
 const Command reg{"bench accuracy",
                   "benchmark: speed against accuracy of the column methods (chebyshev, fd2, fd4) and solvers (prints, writes a table)",
-                  &run, {"flow_", "rheology_", "column_", "base_", "bench_"}};
+                  &run, {"flow_", "rheology_", "column_", "base_", "bench_"}, Outputs::h5_csv};
 
 }  // namespace
 }  // namespace stripes::apps

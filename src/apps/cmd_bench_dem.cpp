@@ -304,7 +304,7 @@ int bench_fn(Context& ctx) {
 }
 
 const Command reg{"bench dem", "DEM speed: the same chute in stripes and LAMMPS, 1 and 2 cores (prints)", &bench_fn,
-                  {"dem_"}};
+                  {"dem_"}, Outputs::none};
 
 }  // namespace
 }  // namespace stripes::apps

@@ -97,7 +97,7 @@ int run(Context& ctx) {
 }
 
 const Command reg{"bench dispersion", "benchmark: SLEPc shift-invert vs dense QZ on a k-sweep (prints timings)", &run,
-                  {"flow_", "rheology_", "column_", "base_", "dispersion_", "bench_", "eps_", "st_"}};
+                  {"flow_", "rheology_", "column_", "base_", "dispersion_", "bench_", "eps_", "st_"}, Outputs::none};
 
 }  // namespace
 }  // namespace stripes::apps

@@ -154,7 +154,7 @@ int run(Context& ctx) {
 }
 
 const Command reg{"dispersion", "leading mode and verdict vs wavenumber of longitudinal rolls (dense QZ, resolution ladder)",
-                  &run, {"flow_", "rheology_", "column_", "base_", "dispersion_", "eps_", "st_"}};
+                  &run, {"flow_", "rheology_", "column_", "base_", "dispersion_", "eps_", "st_"}, Outputs::h5_csv};
 
 }  // namespace
 }  // namespace stripes::apps

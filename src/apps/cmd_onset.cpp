@@ -378,7 +378,7 @@ int run(Context& ctx) {
 }
 
 const Command reg{"onset", "neutral angle, wavenumber and wavelength of longitudinal rolls (k_x = 0)",
-                  &run, {"flow_", "rheology_", "column_", "base_", "onset_"}};
+                  &run, {"flow_", "rheology_", "column_", "base_", "onset_"}, Outputs::h5_csv};
 
 }  // namespace
 }  // namespace stripes::apps

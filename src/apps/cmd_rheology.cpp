@@ -112,7 +112,7 @@ int run(Context& ctx) {
   return 0;
 }
 
-const Command reg{"rheology", "mu(I), Phi(I), nu and the well-posedness of the case's rheology", &run, {"rheology_"}};
+const Command reg{"rheology", "mu(I), Phi(I), nu and the well-posedness of the case's rheology", &run, {"rheology_"}, Outputs::h5_csv};
 
 }  // namespace
 }  // namespace stripes::apps

@@ -11,8 +11,8 @@ static std::vector<const Command*>& mutable_registry() {
   return r;
 }
 
-Command::Command(std::string n, std::string s, Run r, std::vector<std::string> p)
-    : name(std::move(n)), summary(std::move(s)), run(r), prefixes(std::move(p)) {
+Command::Command(std::string n, std::string s, Run r, std::vector<std::string> p, Outputs o)
+    : name(std::move(n)), summary(std::move(s)), run(r), prefixes(std::move(p)), outputs(o) {
   auto& reg = mutable_registry();
   reg.push_back(this);
   std::sort(reg.begin(), reg.end(), [](const Command* a, const Command* b) { return a->name < b->name; });

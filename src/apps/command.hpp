@@ -28,11 +28,16 @@ struct Context {
 
 using Run = int (*)(Context&);
 
+// What a command writes: -output (HDF5) and -csv are options only of the commands that write them.
+enum class Outputs { none, h5, h5_csv };
+
 struct Command {
-  Command(std::string name, std::string summary, Run run, std::vector<std::string> prefixes);
+  Command(std::string name, std::string summary, Run run, std::vector<std::string> prefixes,
+          Outputs outputs = Outputs::h5);
   std::string name, summary;
   Run run;
   std::vector<std::string> prefixes;
+  Outputs outputs;
 };
 
 const std::vector<const Command*>& registry();

@@ -216,8 +216,8 @@ int main(int argc, char** argv) {
   ctx.command = cmd->name;
   ctx.case_file = case_file;
   ctx.owned = cmd->prefixes;
-  ctx.owned.push_back("output");
-  ctx.owned.push_back("csv");
+  if (cmd->outputs != stripes::apps::Outputs::none) ctx.owned.push_back("output");
+  if (cmd->outputs == stripes::apps::Outputs::h5_csv) ctx.owned.push_back("csv");
   MPI_Comm_rank(ctx.comm, &ctx.rank);
   MPI_Comm_size(ctx.comm, &ctx.size);
   stripes::io::set_help_requested(help);
@@ -238,8 +238,10 @@ int main(int argc, char** argv) {
     stripes::io::load_case(case_file, &pargc, &pa);
     {
       stripes::io::Options o(ctx.comm, "", "Output");
-      ctx.output_path = o.string("-output", "HDF5 result file", default_output(case_file, cmd->name));
-      ctx.csv_path = o.string("-csv", "also write the headline numbers to this CSV file (with a header)", "");
+      if (cmd->outputs != stripes::apps::Outputs::none)
+        ctx.output_path = o.string("-output", "HDF5 result file", default_output(case_file, cmd->name));
+      if (cmd->outputs == stripes::apps::Outputs::h5_csv)
+        ctx.csv_path = o.string("-csv", "also write the headline numbers to this CSV file (with a header)", "");
       o.end();
       // An output must never replace an input, nor another output of the same run.
       namespace fs = std::filesystem;

@@ -336,7 +336,9 @@ void check_unused_options(const std::vector<std::string>& owned, bool solvers_pe
     bool mine = false, known = false;
     for (const auto& p : owned) mine = mine || starts_with(name, p);
     for (const auto& p : known_prefixes()) known = known || starts_with(name, p);
-    if (mine || !known) {
+    // A case file (or $PETSC_OPTIONS) may hold the sections of several commands; a key typed on
+    // the command line is meant for this one.
+    if (mine || !known || option_source(name) == "command line") {
       bad = name;
       bad_value = values[i] ? values[i] : "";
     }

@@ -115,6 +115,12 @@ TEST(Config, BadValues) {
       {"base " + jop + " -flow_depth inf", "", {"-flow_depth", "not a number"}},
       {"dispersion " + jop + " -dispersion_auto yes", "", {"-dispersion_auto", "not a boolean"}},
       // issue 12 row 5: a wavenumber whose k^2 overflows was a LAPACK failure per point (spectrum: exit 4)
+      // issue 12 row 8: an option on the command line that this command does not read
+      {"bench dispersion " + jop + " -output " + tmpdir() + "/b.h5", "", {"-output", "is not read by this command"}},
+      {"dem run " + std::string(STRIPES_SOURCE_DIR) + "/cases/dem_tiny.yaml -csv " + tmpdir() + "/r.csv", "", {"-csv", "is not read by this command"}},
+      {"base " + jop + " -cg_every 3", "", {"-cg_every", "command line", "is not read by this command"}},
+      {"base " + jop + " -fit_exclude_base 3", "", {"-fit_exclude_base", "is not read by this command"}},
+      {"rheology " + jop + " -flow_theta 30", "", {"-flow_theta", "is not read by this command"}},
       {"dispersion " + jop + " -dispersion_kx 1e200", "", {"-dispersion_kx", "a wavenumber in [-1e+10, 1e+10] 1/d"}},
       {"spectrum " + jop + " -spectrum_k 1e200", "", {"-spectrum_k", "a wavenumber in [0, 1e+10] 1/d"}},
       {"base " + jop + " -options_file /dev/null", "", {"-options_file", "not accepted"}},

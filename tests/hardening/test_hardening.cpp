@@ -262,10 +262,10 @@ TEST(Hardening, SizesAndInputs) { run_table(kSizesAndInputs); }
 
 // PETSc's and SLEPc's refusals: their message in one line, no traceback, exit 2.
 TEST(Hardening, PetscErrorsAreOneLine) {
-  const std::string bench = "bench dispersion " + kDefault + " -bench_k_num 2 -output " + at("petsc.h5");
+  // bench dispersion writes no file (it has no -output): only the one line is at stake
+  const std::string bench = "bench dispersion " + kDefault + " -bench_k_num 2";
   expect_one_error_line(stripes::test::run(bench + " -st_type nonsense"), 2, {"PETSc/SLEPc", "ST type nonsense", "STSetType"});
   expect_one_error_line(stripes::test::run(bench + " -eps_nev 0"), 2, {"PETSc/SLEPc", "nev"});
-  EXPECT_EQ(leftovers("petsc", false), std::vector<std::string>{});
 }
 
 // What a bash command line prints (stdout and stderr as it redirects them) and its exit status.
