@@ -240,7 +240,7 @@ int stripes_fn(Context& ctx) {
 }
 
 const Command reg{"dem stripes", "DEM: lateral modes (stripes) of a y-z coarse-grained `dem run` output", &stripes_fn,
-                  {"stripes_"}, true};
+                  {"stripes_"}, Outputs::h5_csv, true};
 
 }  // namespace
 }  // namespace stripes::apps

@@ -28,12 +28,17 @@ struct Context {
 
 using Run = int (*)(Context&);
 
+// What a command writes: -output (HDF5) and -csv are options only of the commands that write them.
+enum class Outputs { none, h5, h5_csv };
+
 struct Command {
   // reads_result: the positional argument may be a result file (.h5), not loaded as a case
-  Command(std::string name, std::string summary, Run run, std::vector<std::string> prefixes, bool reads_result = false);
+  Command(std::string name, std::string summary, Run run, std::vector<std::string> prefixes,
+          Outputs outputs = Outputs::h5, bool reads_result = false);
   std::string name, summary;
   Run run;
   std::vector<std::string> prefixes;
+  Outputs outputs;
   bool reads_result = false;
 };
 
