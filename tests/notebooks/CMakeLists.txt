@@ -7,7 +7,7 @@ if(NOT STRIPES_SYSTEM_PYTHON3)
   return()
 endif()
 
-foreach(nb IN ITEMS rheology dispersion spectrum collapse accuracy calibration onset)
+foreach(nb IN ITEMS rheology dispersion spectrum collapse accuracy calibration onset validation)
   add_test(NAME notebooks.${nb}
     COMMAND ${STRIPES_SYSTEM_PYTHON3} -m jupyter nbconvert --to notebook --execute
             --ExecutePreprocessor.timeout=300
