@@ -18,10 +18,8 @@ void print_table(const SweepResult& r) {
   std::printf("%14s %20s %20s %10s %10s %7s  %s\n", "k", "growth_rate", "frequency", "converged", "|dsigma|", "degree",
               "verdict");
   for (const auto& pt : r.points) {
-    // An ill-posed point has no growth rate: its rightmost eigenvalue only reflects the resolution.
-    const bool number = pt.verdict != Verdict::ill_posed;
-    std::printf("%14.6e %20.12e %20.12e %10s %10.2e %3d/%-3d  %s\n", pt.ky, number ? pt.sigma.real() : NAN,
-                number ? pt.sigma.imag() : NAN, pt.converged ? "yes" : "NO", std::abs(pt.sigma - pt.sigma_check),
+    const auto sg = stability::reported_sigma(pt);
+    std::printf("%14.6e %20.12e %20.12e %10s %10.2e %3d/%-3d  %s\n", pt.ky, sg.real(), sg.imag(), pt.converged ? "yes" : "NO", std::abs(pt.sigma - pt.sigma_check),
                 pt.degree, pt.check_degree, stability::verdict_name(pt.verdict).c_str());
   }
 }
@@ -51,10 +49,9 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
   std::vector<long long> verdict, reason, deg, cdeg;
   for (const auto& pt : r.points) {
     k.push_back(pt.ky);
-    // An ill-posed point has no growth rate: its rightmost eigenvalue only reflects the resolution.
-    const bool number = pt.verdict != Verdict::ill_posed;
-    gr.push_back(number ? pt.sigma.real() : NAN);
-    fr.push_back(number ? pt.sigma.imag() : NAN);
+    const auto sg = stability::reported_sigma(pt);
+    gr.push_back(sg.real());
+    fr.push_back(sg.imag());
     grc.push_back(pt.sigma_check.real());
     frc.push_back(pt.sigma_check.imag());
     conv.push_back(pt.converged);
@@ -143,8 +140,7 @@ int run(Context& ctx) {
   if (!ctx.csv_path.empty()) {
     io::Csv csv(ctx.csv_path, {"k", "growth_rate", "frequency", "converged", "degree", "check_degree", "verdict"});
     for (const auto& pt : r.points)
-      csv.row({pt.ky, pt.verdict != Verdict::ill_posed ? pt.sigma.real() : NAN,
-               pt.verdict != Verdict::ill_posed ? pt.sigma.imag() : NAN, pt.converged ? 1.0 : 0.0, static_cast<double>(pt.degree),
+      csv.row({pt.ky, stability::reported_sigma(pt).real(), stability::reported_sigma(pt).imag(), pt.converged ? 1.0 : 0.0, static_cast<double>(pt.degree),
                static_cast<double>(pt.check_degree)},
               {stability::verdict_name(pt.verdict)});
     csv.commit();

@@ -91,10 +91,10 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   std::vector<double> ck, cg, cf, cc;
   std::vector<long long> cv;
   for (const auto& pt : r.at_c.points) {
-    const bool number = pt.verdict != Verdict::ill_posed;
+    const auto sg = stability::reported_sigma(pt);
     ck.push_back(pt.ky);
-    cg.push_back(number ? pt.sigma.real() : NAN);
-    cf.push_back(number ? pt.sigma.imag() : NAN);
+    cg.push_back(sg.real());
+    cf.push_back(sg.imag());
     cc.push_back(pt.converged);
     cv.push_back(static_cast<long long>(pt.verdict));
   }
@@ -181,8 +181,8 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   for (std::size_t i = 0; i < ob.points.size(); ++i) {
     const auto& pt = ob.points[i];
     ox.push_back(pt.kx), oy.push_back(pt.ky), oc.push_back(pt.converged);
-    og.push_back(pt.verdict != Verdict::ill_posed ? pt.sigma.real() : NAN);
-    of.push_back(pt.verdict != Verdict::ill_posed ? pt.sigma.imag() : NAN);
+    og.push_back(stability::reported_sigma(pt).real());
+    of.push_back(stability::reported_sigma(pt).imag());
     ov.push_back(static_cast<long long>(pt.verdict)), ocr.push_back(static_cast<long long>(ob.criterion[i]));
   }
   f.group("/onset/oblique");

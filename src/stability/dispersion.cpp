@@ -51,6 +51,8 @@ Criterion Dispersion::local_criterion(double kx, double ky) const {
   return c;
 }
 
+cplx reported_sigma(const Point& p) { return p.verdict == Verdict::ill_posed ? cplx{NAN, NAN} : p.sigma; }
+
 Summary summarise(const std::vector<Point>& points) {
   Summary s;
   for (const auto& p : points) ++s.count[static_cast<int>(p.verdict)];

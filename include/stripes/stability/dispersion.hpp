@@ -79,6 +79,10 @@ struct Summary {
 };
 Summary summarise(const std::vector<Point>& points);
 
+// The σ a result reports for p (tables, CSV, HDF5): none (NaN) where the problem is ill-posed, whose
+// rightmost eigenvalue only reflects the resolution.
+cplx reported_sigma(const Point& p);
+
 class Dispersion {
  public:
   Dispersion(const Ladder& ladder, DispersionSettings s);
