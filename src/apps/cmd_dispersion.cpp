@@ -15,12 +15,15 @@ namespace {
 using stability::Verdict;
 
 void print_table(const SweepResult& r) {
-  std::printf("%14s %20s %20s %10s %10s %7s  %s\n", "k", "growth_rate", "frequency", "converged", "|dsigma|", "degree",
-              "verdict");
+  // growth_rate/frequency: the answer, NaN where there is none; candidate: the leading candidate's
+  // Re σ, what the verdict was decided on (not a growth rate unless converged).
+  std::printf("%14s %20s %20s %10s %14s %10s %7s  %s\n", "k", "growth_rate", "frequency", "converged", "candidate_re",
+              "|dsigma|", "degree", "verdict");
   for (const auto& pt : r.points) {
     const auto sg = stability::reported_sigma(pt);
-    std::printf("%14.6e %20.12e %20.12e %10s %10.2e %3d/%-3d  %s\n", pt.ky, sg.real(), sg.imag(), pt.converged ? "yes" : "NO", std::abs(pt.sigma - pt.sigma_check),
-                pt.degree, pt.check_degree, stability::verdict_name(pt.verdict).c_str());
+    std::printf("%14.6e %20.12e %20.12e %10s %14.6e %10.2e %3d/%-3d  %s\n", pt.ky, sg.real(), sg.imag(),
+                pt.converged ? "yes" : "NO", pt.sigma.real(), std::abs(pt.sigma - pt.sigma_check), pt.degree,
+                pt.check_degree, stability::verdict_name(pt.verdict).c_str());
   }
 }
 
@@ -45,13 +48,15 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
               const std::vector<stability::Point>& modes) {
   io::H5File f(ctx.output_path, io::H5File::Mode::create);
   io::write_provenance(f, {ctx.command, ctx.case_file});
-  std::vector<double> k, gr, fr, grc, frc, conv;
+  std::vector<double> k, gr, fr, cre, cim, grc, frc, conv;
   std::vector<long long> verdict, reason, deg, cdeg;
   for (const auto& pt : r.points) {
     k.push_back(pt.ky);
     const auto sg = stability::reported_sigma(pt);
     gr.push_back(sg.real());
     fr.push_back(sg.imag());
+    cre.push_back(pt.sigma.real());
+    cim.push_back(pt.sigma.imag());
     grc.push_back(pt.sigma_check.real());
     frc.push_back(pt.sigma_check.imag());
     conv.push_back(pt.converged);
@@ -62,10 +67,13 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
   }
   f.group("/dispersion");
   f.write("/dispersion/k", k, "1/d", "cross-slope wavenumber k_y");
-  f.write("/dispersion/growth_rate", gr, "sqrt(g/d)", "Re sigma of the leading candidate (a growth rate only where converged)");
-  f.write("/dispersion/frequency", fr, "sqrt(g/d)", "Im sigma of the leading candidate");
-  f.write("/dispersion/growth_rate_check", grc, "sqrt(g/d)", "Re sigma of its partner at the check degree");
-  f.write("/dispersion/frequency_check", frc, "sqrt(g/d)", "Im sigma of its partner at the check degree");
+  f.write("/dispersion/growth_rate", gr, "sqrt(g/d)",
+          "Re sigma of the converged leading eigenvalue (stable/unstable verdicts); NaN where the verdict rests on no converged number");
+  f.write("/dispersion/frequency", fr, "sqrt(g/d)", "Im sigma of the same (NaN likewise)");
+  f.write("/dispersion/candidate_re", cre, "sqrt(g/d)", "Re sigma of the leading candidate the verdict was decided on (converged or not)");
+  f.write("/dispersion/candidate_im", cim, "sqrt(g/d)", "Im sigma of the leading candidate");
+  f.write("/dispersion/growth_rate_check", grc, "sqrt(g/d)", "Re sigma of the candidate's partner at the check degree");
+  f.write("/dispersion/frequency_check", frc, "sqrt(g/d)", "Im sigma of the candidate's partner at the check degree");
   f.write("/dispersion/converged", conv, "1", "1 when the leading candidate is a converged (physical) eigenvalue");
   f.write("/dispersion/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
   f.write("/dispersion/reason", reason, "1",
@@ -138,11 +146,14 @@ int run(Context& ctx) {
 
   write_h5(ctx, p, s, r, sm, d, modes);
   if (!ctx.csv_path.empty()) {
-    io::Csv csv(ctx.csv_path, {"k", "growth_rate", "frequency", "converged", "degree", "check_degree", "verdict"});
-    for (const auto& pt : r.points)
-      csv.row({pt.ky, stability::reported_sigma(pt).real(), stability::reported_sigma(pt).imag(), pt.converged ? 1.0 : 0.0, static_cast<double>(pt.degree),
-               static_cast<double>(pt.check_degree)},
+    io::Csv csv(ctx.csv_path, {"k", "growth_rate", "frequency", "converged", "degree", "check_degree", "candidate_re",
+                               "candidate_im", "verdict"});
+    for (const auto& pt : r.points) {
+      const auto sg = stability::reported_sigma(pt);
+      csv.row({pt.ky, sg.real(), sg.imag(), pt.converged ? 1.0 : 0.0, static_cast<double>(pt.degree),
+               static_cast<double>(pt.check_degree), pt.sigma.real(), pt.sigma.imag()},
               {stability::verdict_name(pt.verdict)});
+    }
     csv.commit();
   }
   std::printf("wrote %s\n", ctx.output_path.c_str());

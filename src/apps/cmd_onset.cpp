@@ -88,20 +88,22 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.write("/onset/k_max", k, "1/d", "its wavenumber k_y");
   f.write("/onset/at_edge", edge, "1", "1 when k_max sits at an end of the k-range");
   f.write("/onset/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved (over the points evaluated)");
-  std::vector<double> ck, cg, cf, cc;
+  std::vector<double> ck, cg, cf, ccr, cc;
   std::vector<long long> cv;
   for (const auto& pt : r.at_c.points) {
     const auto sg = stability::reported_sigma(pt);
     ck.push_back(pt.ky);
     cg.push_back(sg.real());
     cf.push_back(sg.imag());
+    ccr.push_back(pt.sigma.real());
     cc.push_back(pt.converged);
     cv.push_back(static_cast<long long>(pt.verdict));
   }
   f.group("/onset/curve");
   f.write("/onset/curve/k", ck, "1/d", "wavenumbers evaluated at theta_c, ascending");
-  f.write("/onset/curve/growth_rate", cg, "sqrt(g/d)", "Re sigma of the leading candidate at theta_c");
-  f.write("/onset/curve/frequency", cf, "sqrt(g/d)", "Im sigma of the leading candidate at theta_c");
+  f.write("/onset/curve/growth_rate", cg, "sqrt(g/d)", "Re sigma of the converged leading eigenvalue at theta_c (NaN: no converged answer)");
+  f.write("/onset/curve/frequency", cf, "sqrt(g/d)", "Im sigma of the same");
+  f.write("/onset/curve/candidate_re", ccr, "sqrt(g/d)", "Re sigma of the leading candidate (converged or not)");
   f.write("/onset/curve/converged", cc, "1", "1 when the leading candidate is converged");
   f.write("/onset/curve/verdict", cv, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
   f.attr("/onset", "theta_c", r.theta_c);
@@ -176,20 +178,22 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.write("/onset/branches/centroid_scalar", bcs, "d", "the same for |phi'|^2 (model C) or |p'|^2 (N, I)");
   f.write("/onset/branches/top_fraction_scalar", bts, "1", "the same for the scalar field");
 
-  std::vector<double> ox, oy, og, of, oc;
+  std::vector<double> ox, oy, og, of, ocre, oc;
   std::vector<long long> ov, ocr;
   for (std::size_t i = 0; i < ob.points.size(); ++i) {
     const auto& pt = ob.points[i];
     ox.push_back(pt.kx), oy.push_back(pt.ky), oc.push_back(pt.converged);
     og.push_back(stability::reported_sigma(pt).real());
     of.push_back(stability::reported_sigma(pt).imag());
+    ocre.push_back(pt.sigma.real());
     ov.push_back(static_cast<long long>(pt.verdict)), ocr.push_back(static_cast<long long>(ob.criterion[i]));
   }
   f.group("/onset/oblique");
   f.write("/onset/oblique/kx", ox, "1/d", "downslope wavenumber");
   f.write("/onset/oblique/ky", oy, "1/d", "cross-slope wavenumber (0 or k_c)");
-  f.write("/onset/oblique/growth_rate", og, "sqrt(g/d)", "Re sigma of the leading candidate at theta_c (NaN: ill-posed)");
-  f.write("/onset/oblique/frequency", of, "sqrt(g/d)", "Im sigma of the leading candidate");
+  f.write("/onset/oblique/growth_rate", og, "sqrt(g/d)", "Re sigma of the converged leading eigenvalue at theta_c (NaN: no converged answer)");
+  f.write("/onset/oblique/frequency", of, "sqrt(g/d)", "Im sigma of the same");
+  f.write("/onset/oblique/candidate_re", ocre, "sqrt(g/d)", "Re sigma of the leading candidate (converged or not)");
   f.write("/onset/oblique/converged", oc, "1", "1 when the leading candidate is converged");
   f.write("/onset/oblique/verdict", ov, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
   f.write("/onset/oblique/criterion", ocr, "1", "frozen-coefficient criterion of the direction: 0 well-posed, 1 ill-posed, 2 unknown");
@@ -350,7 +354,9 @@ int run(Context& ctx) {
       const auto& pt = ob.points[i];
       std::printf("  kx = %-8.4g ky = %-8.4g %-10s Re sigma %s  frozen criterion %s\n", pt.kx, pt.ky,
                   stability::verdict_name(pt.verdict).c_str(),
-                  pt.verdict == Verdict::ill_posed ? "(none)" : (std::to_string(pt.sigma.real()) + (pt.converged ? "" : " (unconverged)")).c_str(),
+                  std::isfinite(stability::reported_sigma(pt).real()) ? std::to_string(pt.sigma.real()).c_str()
+                  : pt.verdict == Verdict::ill_posed                   ? "(none)"
+                                                                       : ("(none; unconverged candidate " + std::to_string(pt.sigma.real()) + ")").c_str(),
                   ob.criterion[i] == stability::Criterion::ill_posed ? "ill-posed" : ob.criterion[i] == stability::Criterion::well_posed ? "well-posed" : "unknown");
     }
     std::printf("oblique verdict: %s\n", ob.frozen_ill_posed ? "ill-posed" : stability::verdict_name(ob.verdict).c_str());

@@ -51,7 +51,10 @@ Criterion Dispersion::local_criterion(double kx, double ky) const {
   return c;
 }
 
-cplx reported_sigma(const Point& p) { return p.verdict == Verdict::ill_posed ? cplx{NAN, NAN} : p.sigma; }
+cplx reported_sigma(const Point& p) {
+  const bool answer = p.verdict == Verdict::unstable || (p.verdict == Verdict::stable && p.converged);
+  return answer ? p.sigma : cplx{NAN, NAN};
+}
 
 Summary summarise(const std::vector<Point>& points) {
   Summary s;
@@ -63,7 +66,8 @@ Summary summarise(const std::vector<Point>& points) {
                                          : Verdict::stable;
   const Verdict from = s.verdict == Verdict::unstable ? Verdict::unstable : Verdict::stable;
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (points[i].verdict == from && (s.best < 0 || points[i].sigma.real() > points[s.best].sigma.real()))
+    if (points[i].verdict == from && std::isfinite(reported_sigma(points[i]).real()) &&
+        (s.best < 0 || points[i].sigma.real() > points[s.best].sigma.real()))
       s.best = static_cast<int>(i);
   s.at_edge = s.best >= 0 && points.size() > 1 && (s.best == 0 || s.best + 1 == static_cast<int>(points.size()));
   return s;

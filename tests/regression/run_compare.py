@@ -47,7 +47,8 @@ def main():
             assert len(got) == len(ref), "number of k-points differs"
             worst = 0.0
             for g, r in zip(got, ref):
-                # Every row is compared: the verdict word, the converged flag, and the leading
+                # Every row is compared: the verdict word, the converged flag, the reported growth
+                # rate (NaN exactly where the verdict rests on no converged number) and the leading
                 # candidate (converged rows to 1e-7; unconverged candidates, which depend on the
                 # resolution by definition, to 1e-4, so a change of which eigenvalue is reported
                 # still fails).
@@ -55,10 +56,10 @@ def main():
                 assert g["converged"] == r["converged"], f"converged flag differs at k = {r['k']}"
                 assert g["degree"] == r["degree"], f"degree of the verdict differs at k = {r['k']}"
                 tol = 1e-7 if r["converged"] == "1" else 1e-4
-                for key in ("growth_rate", "frequency"):
+                for key in ("growth_rate", "frequency", "candidate_re", "candidate_im"):
                     a, b = float(g[key]), float(r[key])
-                    if b != b:  # NaN (an ill-posed point has no growth rate)
-                        assert a != a, f"{key} at k = {r['k']}: {a}, reference NaN"
+                    if b != b or a != a:  # NaN: no answer (ill-posed, unresolved, stable by the margin rule)
+                        assert a != a and b != b, f"{key} at k = {r['k']}: {a}, reference {b}"
                         continue
                     err = abs(a - b) / max(abs(b), 1e-3)
                     if r["converged"] == "1":

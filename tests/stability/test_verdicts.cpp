@@ -240,3 +240,39 @@ TEST(Verdicts, LadderDegreesAreNonNested) {
 
 }  // namespace
 }  // namespace stripes
+
+namespace stripes {
+namespace {
+
+TEST(Verdicts, OnlyAConvergedAnswerIsReportedAsAGrowthRate) {
+  // What tables, CSV and HDF5 call growth_rate: the converged eigenvalue of a stable/unstable
+  // point, or the unstable continuum's edge; never the candidate of an unresolved, ill-posed or
+  // margin-rule-stable point (the candidate is written under its own name).
+  auto point = [](Verdict v, bool converged, stability::Reason r = stability::Reason::none) {
+    stability::Point p;
+    p.sigma = {0.0123, 0.5};
+    p.verdict = v, p.converged = converged, p.reason = r;
+    return p;
+  };
+  using stability::Reason;
+  using stability::reported_sigma;
+  EXPECT_EQ(reported_sigma(point(Verdict::unstable, true)), cplx(0.0123, 0.5));
+  EXPECT_EQ(reported_sigma(point(Verdict::stable, true)), cplx(0.0123, 0.5));
+  EXPECT_EQ(reported_sigma(point(Verdict::unstable, false, Reason::unstable_continuum)).real(), 0.0123);
+  EXPECT_TRUE(std::isnan(reported_sigma(point(Verdict::stable, false, Reason::stable_unconverged)).real()));
+  EXPECT_TRUE(std::isnan(reported_sigma(point(Verdict::unresolved, false, Reason::not_converged)).real()));
+  EXPECT_TRUE(std::isnan(reported_sigma(point(Verdict::unresolved, false, Reason::frozen_only)).imag()));
+  EXPECT_TRUE(std::isnan(reported_sigma(point(Verdict::ill_posed, false)).real()));
+
+  // A sweep's "max growth rate" comes from reported points only: an unresolved candidate right of
+  // every converged rate is not the sweep's best, and a margin-rule point is not a stable best.
+  std::vector<stability::Point> pts = {point(Verdict::stable, true), point(Verdict::stable, false, Reason::stable_unconverged),
+                                       point(Verdict::unresolved, false, Reason::not_converged)};
+  pts[0].sigma = {-0.2, 0}, pts[1].sigma = {-0.01, 0}, pts[2].sigma = {0.3, 0};
+  const auto sm = stability::summarise(pts);
+  EXPECT_EQ(sm.verdict, Verdict::unresolved);
+  EXPECT_EQ(sm.best, 0);
+}
+
+}  // namespace
+}  // namespace stripes

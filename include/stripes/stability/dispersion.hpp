@@ -79,8 +79,11 @@ struct Summary {
 };
 Summary summarise(const std::vector<Point>& points);
 
-// The σ a result reports for p (tables, CSV, HDF5): none (NaN) where the problem is ill-posed, whose
-// rightmost eigenvalue only reflects the resolution.
+// The σ a result reports as p's growth rate and frequency (tables, CSV, HDF5): the converged
+// eigenvalue where the verdict is stable or unstable, or the unstable continuum's edge; NaN
+// wherever the verdict rests on no converged number (ill-posed: the rightmost eigenvalue only
+// reflects the resolution; unresolved; stable by the margin rule with an unconverged candidate).
+// The candidate itself (p.sigma) is reported beside it, under its own name, never as a growth rate.
 cplx reported_sigma(const Point& p);
 
 class Dispersion {
