@@ -82,6 +82,11 @@ int fit_fn(Context& ctx) {
   } catch (const std::runtime_error& e) {
     throw io::NoSolution(e.what());
   }
+  // A Jop block that no case accepts, or whose parameters the data do not fix, is no answer:
+  // refuse before writing anything rather than ship numbers that look like a law.
+  if (mu_law == "jop")
+    if (const std::string why = fit::jop_refusal(fits[0]); !why.empty())
+      throw io::NoSolution(why + ": fit several angles together (-fit_input a.h5,b.h5) or use -fit_mu_law poly");
   int nb = 0;
   for (const fit::Source& src : sources) nb += src.blocks();
   const char* what[4] = {"mu", "mu", "phi", "phi"};
@@ -158,9 +163,6 @@ int fit_fn(Context& ctx) {
   }
   const fit::Fit& m = mu_law == "jop" ? fits[0] : fits[1];
   const fit::Fit& p = phi_law == "linear" ? fits[2] : fits[3];
-  if (mu_law == "jop" && !(m.q[0] > 0 && m.q[1] > m.q[0] && m.q[2] > 0))
-    y << "# warning: the Jop fit is not a valid law here (needs 0 < mu_s < mu_2, I_0 > 0): the case will refuse it;\n"
-         "#          widen the I-range (more cells, several angles) or use -fit_mu_law poly\n";
   y << "rheology:\n";
   if (mu_law == "jop")
     y << "  mu_law: jop\n  mu_s: " << m.q[0] << "\n  mu_2: " << m.q[1] << "\n  I_0: " << m.q[2] << "\n";

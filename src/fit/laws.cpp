@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace stripes::fit {
@@ -107,6 +108,20 @@ Eigen::VectorXd Jop::solve(const Observations& o) const {
     if (!improved) return q;  // no descent left: a minimum
   }
   return q;
+}
+
+std::string jop_refusal(const Fit& jop) {
+  const Eigen::VectorXd& q = jop.q;
+  const Eigen::VectorXd sd = jop.sd();
+  std::ostringstream m;
+  m.precision(4);
+  m << "mu_s = " << q[0] << " +- " << sd[0] << ", mu_2 = " << q[1] << " +- " << sd[1] << ", I_0 = " << q[2] << " +- " << sd[2]
+    << " over I in [" << jop.I_min << ", " << jop.I_max << "]";
+  if (!(q[0] > 0 && q[1] > q[0] && q[2] > 0)) return "the Jop fit is not a valid law (" + m.str() + "; needs 0 < mu_s < mu_2, I_0 > 0)";
+  for (int i = 0; i < 3; ++i)
+    if (!(sd[i] <= std::abs(q[i])))
+      return "the Jop fit leaves " + jop.names[i] + " undetermined (" + m.str() + ": a standard error above its value)";
+  return "";
 }
 
 Fit fit_with_bootstrap(const Family& fam, const Observations& data,

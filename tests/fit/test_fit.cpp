@@ -137,3 +137,25 @@ TEST(Fit, JopRecoversTheLimitsOfAnExactLaw) {
   for (int i = 0; i < 10; ++i) d.I.push_back(0.1 * i), d.y.push_back(0.6 - 0.2 * 0.1 * i), d.e.push_back(0.01);
   EXPECT_NEAR(p.solve(d)[1], -0.2, 1e-12);
 }
+
+TEST(Fit, AJopLawIsRefusedWhenInvalidOrUndetermined) {
+  // The refusal `stripes fit -fit_mu_law jop` exits 3 on: a valid, determined law passes; swapped
+  // limits, a negative I_0, or an error bar above a value each give the reason.
+  Fit f;
+  f.names = Jop().parameter_names();
+  f.q = Eigen::Vector3d(0.38, 0.64, 0.28);
+  f.cov = Eigen::Vector3d(0.01, 0.05, 0.1).cwiseAbs2().asDiagonal();
+  f.I_min = 0.02, f.I_max = 0.5;
+  EXPECT_EQ(jop_refusal(f), "");
+  Fit swapped = f;
+  swapped.q = Eigen::Vector3d(0.64, 0.38, 0.28);
+  EXPECT_NE(jop_refusal(swapped).find("not a valid law"), std::string::npos);
+  Fit negative = f;
+  negative.q[2] = -0.1;
+  EXPECT_NE(jop_refusal(negative).find("not a valid law"), std::string::npos);
+  Fit loose = f;
+  loose.cov(1, 1) = 0.7 * 0.7;  // mu_2 = 0.64 +- 0.7
+  const std::string why = jop_refusal(loose);
+  EXPECT_NE(why.find("undetermined"), std::string::npos) << why;
+  EXPECT_NE(why.find(f.names[1]), std::string::npos) << why;
+}

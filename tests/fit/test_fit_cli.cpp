@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +45,19 @@ TEST(FitCli, ScatterAndARheologyBlockACaseReads) {
                dir / "fit.log"),
             0)
       << slurp(dir / "fit.log");
+  // The same single chute (I in ~0.26–0.45) does not fix the Jop law's mu_2 and I_0: refused with
+  // exit 3 in one line, and nothing written.
+  const std::string jop_out = (dir / "jop.h5").string(), jop_block = (dir / "jop.yaml").string();
+  EXPECT_EQ(sh("fit " + (dir / "fit.yaml").string() + " -output " + jop_out + " -fit_yaml " + jop_block +
+                   " -fit_mu_law jop -fit_bootstrap 50",
+               dir / "jop.log"),
+            3 << 8)
+      << slurp(dir / "jop.log");
+  const std::string jl = slurp(dir / "jop.log");
+  EXPECT_NE(jl.find("the Jop fit"), std::string::npos) << jl;
+  EXPECT_EQ(std::count(jl.begin(), jl.end(), '\n'), 1) << jl;
+  EXPECT_FALSE(fs::exists(jop_out));
+  EXPECT_FALSE(fs::exists(jop_block));
   const std::string y = slurp(block);
   for (const char* key : {"rheology:", "mu_law: poly", "mu_poly: ", "mu_range: ", "phi_law: linear", "phi_max: "})
     EXPECT_NE(y.find(key), std::string::npos) << key << "\n" << y;

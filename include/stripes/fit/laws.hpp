@@ -67,6 +67,11 @@ struct Fit {
   Eigen::VectorXd sd() const { return cov.diagonal().cwiseSqrt(); }
 };
 
+// Why a Jop fit (q = μ_s, μ₂, I₀) cannot be written as a law, or "" when it can: not a valid law
+// (needs 0 < μ_s < μ₂, I₀ > 0), or a parameter undetermined by the data (bootstrap standard error
+// above its value: a single chute spans too few inertial numbers to fix μ₂ and I₀).
+std::string jop_refusal(const Fit& jop);
+
 // Fits `data`, then `replicates` bootstrap replicates drawn by `draw(rng)`; replicates whose fit
 // fails are counted and left out.
 Fit fit_with_bootstrap(const Family& fam, const Observations& data,
