@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
   std::vector<char*> rest;
   for (int i = next; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--help" || a == "-h" || a == "-help") {
+    if (is_help_word(a) && a != "help") {  // a bare word after the command is a case file's name
       help = true;
       if (i + 1 < argc && std::string(argv[i + 1]) == "petsc") help_petsc = true, ++i;
     } else if (a == "-dry_run") {
