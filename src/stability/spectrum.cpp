@@ -115,8 +115,9 @@ Spectrum classify(const Finite& fine, const Finite& other, const Band& band, con
   // right of the band's maximum, at about the distance of the first continuum eigenvalue left of
   // it, shrinking like n⁻² (measured, C, Φ = 0.65 − 0.3 I, 27°, k = 8: +6.1e-3, 4.4e-3, 3.2e-3, 2.1e-3,
   // 1.5e-3, 9.6e-4, 6.4e-4 at degrees 32 … 120, mirroring −7.6e-3 … −5.5e-4). It is continuum when
-  // within twice that gap and moving towards the band as the degree grows; the gap shrinks with the
-  // degree, so an eigenvalue of fixed positive growth is never absorbed.
+  // within twice that gap of the band (in the complex plane: it is real at k_x = 0, as the band is;
+  // a growing oscillatory mode beside the edge is not it) and moving towards the band as the degree
+  // grows; the gap shrinks with the degree, so an eigenvalue of fixed positive growth is never absorbed.
   if (band.present()) {
     double edge = -std::numeric_limits<double>::infinity();
     for (const auto& e : sp.eig)
@@ -125,7 +126,7 @@ Spectrum classify(const Finite& fine, const Finite& other, const Band& band, con
     if (std::isfinite(gap) && gap > 0)
       for (auto& e : sp.eig)
         if (e.cls == Class::unresolved && e.sigma.real() > band.re_max && e.sigma.real() <= band.re_max + 2 * gap &&
-            e.partner.real() > e.sigma.real() && band.distance(e.sigma) <= s.band_tol * band_scale)
+            e.partner.real() > e.sigma.real() && band.distance(e.sigma) <= 2 * gap)
           e.cls = Class::continuum;
   }
   return sp;

@@ -208,3 +208,34 @@ TEST(Spectrum, ConvergesGeometricallyNearTheStaticLimit) {
   EXPECT_LT(prev, 1e-7);
   EXPECT_LT(ref.real(), 0.0);
 }
+
+TEST(Spectrum, TheBandEdgeRuleAbsorbsOnlyTheEdgesOwnEigenvalue) {
+  // The discretised band edge of model C puts one unconverged real eigenvalue just right of the
+  // band's maximum, mirroring the first continuum member left of it (27°, k = 8, degree 32: +6.1e-3
+  // against −7.6e-3). Synthetic spectra with those numbers: the real one is continuum, while a
+  // growing oscillatory mode just as close in Re σ (Im σ = 0.03, moving the same way) stays
+  // unresolved — it must reach the verdict, not vanish into the band.
+  stability::Band band;
+  for (int i = 0; i <= 100; ++i) band.curve.push_back({-0.5 + 0.005 * i, 0.0});
+  band.re_min = -0.5, band.re_max = 0.0;
+  auto spectrum = [&](cplx extra, cplx extra_coarse) {
+    stability::Finite fine, coarse;
+    fine.sigma = {{-7.6e-3, 0}, {-1.6e-2, 0}, {-3.8e-2, 0}, extra};
+    coarse.sigma = {{-1.2e-2, 0}, {-2.0e-2, 0}, {-4.8e-2, 0}, extra_coarse};
+    fine.size = coarse.size = 10;
+    return stability::classify(fine, coarse, band, stability::ClassifySettings{});
+  };
+  auto class_of = [](const stability::Spectrum& sp, cplx z) {
+    for (const auto& e : sp.eig)
+      if (e.sigma == z) return e.cls;
+    ADD_FAILURE() << "eigenvalue not found";
+    return stability::Class::unresolved;
+  };
+  const cplx edge{6.1e-3, 0.0}, oscillatory{6.1e-3, 0.03};
+  EXPECT_EQ(class_of(spectrum(edge, {7.7e-3, 0.0}), edge), stability::Class::continuum);
+  const auto sp = spectrum(oscillatory, {7.7e-3, 0.03});
+  EXPECT_EQ(class_of(sp, oscillatory), stability::Class::unresolved);
+  EXPECT_EQ(sp.eig[sp.leading()].sigma, oscillatory);
+  // A real eigenvalue moving away from the band (growing with the degree) is not absorbed either.
+  EXPECT_EQ(class_of(spectrum(edge, {4.0e-3, 0.0}), edge), stability::Class::unresolved);
+}
