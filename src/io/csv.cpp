@@ -17,7 +17,7 @@ Csv::Csv(const std::string& path, const std::vector<std::string>& header)
   cleanup_ = remove_on_signal(tmp_);
   for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
   out_ << "\n";
-  out_.precision(15);
+  out_.precision(17);  // max_digits10: every double reads back bitwise
 }
 
 Csv::~Csv() {
