@@ -173,6 +173,36 @@ TEST(Config, ThreeHundredPointTableIsReadInFull) {
   }
 }
 
+TEST(Config, AFullTableFitsTheResultsProvenance) {
+  // The largest table an option takes (4096 points, ~170 kB of text) is repeated in the result's
+  // `options` and `option_sources` attributes, past HDF5's 64 kB compact-attribute limit: the
+  // 1.8 file format stores them densely, and they read back whole.
+  std::ostringstream I, mu;
+  I.precision(17);
+  mu.precision(17);
+  constexpr int n = 4096;
+  double last = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = 1e-3 * std::pow(2e3, i / (n - 1.0));
+    I << (i ? ", " : "") << x;
+    mu << (i ? ", " : "") << (last = 0.38 + 0.26 * x / (0.279 + x));
+  }
+  const std::string c = write_case("big.yaml", "flow:\n  model: I\n  theta: 25\nrheology:\n  mu_law: table\n"
+                                               "  phi_law: none\n  mu_table_I: [" + I.str() + "]\n  mu_table_mu: [" +
+                                                   mu.str() + "]\n");
+  const std::string out = tmpdir() + "/big_base.h5";
+  const Out o = run("base " + c + " -output " + out);
+  ASSERT_EQ(o.rc, 0) << o.text.substr(0, 2000);
+  stripes::io::H5File f(out, stripes::io::H5File::Mode::read);
+  const std::string opts = f.read_attr_string("/", "options");
+  ASSERT_GT(opts.size(), 65536u);
+  std::ostringstream tail;
+  tail.precision(17);
+  tail << last;
+  EXPECT_NE(opts.find(tail.str()), std::string::npos) << "the table's last value is missing";
+  EXPECT_GT(f.read_attr_string("/", "option_sources").size(), 65536u);
+}
+
 TEST(Config, ManyKeys) {
   // Issue 12 row 7: past ~490 keys PETSc said "Out of memory" (its database holds 512 options in
   // all): 400 keys of another module are read, 600 are refused in one line that says why.
