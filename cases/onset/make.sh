@@ -2,7 +2,7 @@
 # Rebuilds the onset data of this folder (docs/onset.md, notebooks/onset.ipynb): the jop2006 onset at
 # h = 20 with its branch scan and oblique check, the neutral curve theta_c(h), the switch-off runs
 # (dilatancy slope, mu_b, model I, the non-monotonic prl2009 law) and the DEM-fitted rheology's
-# prediction (prediction.csv, written by hand from the messages). Cost: 3.6 CPU minutes in all (one core,
+# prediction (prediction.csv, written by prediction.py from the results and the refusals). Cost: 3.6 CPU minutes in all (one core,
 # 2026-12-16; 7.7 min wall on the shared 2-core machine).
 # Usage: cases/onset/make.sh [path/to/stripes]   (from the repository root)
 set -e
@@ -27,7 +27,9 @@ for th in 22 25 28 30; do
 done
 # The DEM-fitted rheology (cases/calibration): steady flows exist only below its turnover (25.7 deg).
 "$BIN" onset cases/calibration/dem_fitted.yaml -onset_theta_min 22.5 -onset_theta_max 25.6 -onset_branches 0 \
-  -output $D/dem_fitted.h5 || echo "dem_fitted: no onset (exit $?): prediction.csv is written by hand from the message"
+  -output $D/dem_fitted.h5 || echo "dem_fitted: no onset (exit $?)"
 # The prl2009 placeholder (cubic mu, quadratic Phi), rising branch: no onset in the range (exit 3).
 "$BIN" onset cases/prl2009.yaml -onset_theta_min 30 -onset_theta_max 38.5 -onset_branches 0 -onset_oblique_kx 0.2 \
   -output out/prl2009_onset.h5 || echo "prl2009: no onset in [30, 38.5] deg (exit $?)"
+# The continuum rows of the validation table, from the files above and the refusals.
+/usr/bin/python3 $D/prediction.py "$BIN"
