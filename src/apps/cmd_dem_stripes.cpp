@@ -17,21 +17,6 @@
 namespace stripes::apps {
 namespace {
 
-// The value of -key in a provenance options string ("-a 1 -b x ..."), NaN when absent.
-double option_value(const std::string& options, const std::string& key) {
-  std::istringstream in(options);
-  std::string w;
-  while (in >> w)
-    if (w == key && in >> w) {
-      try {
-        return std::stod(w);
-      } catch (...) {
-        return NAN;
-      }
-    }
-  return NAN;
-}
-
 void write_modes(io::H5File& f, const std::string& g, const std::string& name, const cg::FieldModes& m,
                  const std::string& units, int blocks, int n_max) {
   f.write(g + "/amplitude_" + name, m.amplitude, units, "amplitude of mode n (column n-1) of " + name + " per block",
@@ -77,10 +62,7 @@ int stripes_fn(Context& ctx) {
   if (f.read_attr_string("/cg", "coordinates") != "yz")
     throw io::InputError("'" + in + "' is coarse-grained in z only: the stripes need -cg_coordinates yz");
   const cg::Accumulator a = cg::read_accumulator(f, "/cg");
-  const std::string opts = f.exists("/") ? f.read_attr_string("/", "options") : "";
-  const double t_start = std::isnan(option_value(opts, "-cg_t_start")) ? 0.0 : option_value(opts, "-cg_t_start");
-  // samples fall on multiples of the sampling interval after the first step at or after t_start
-  const double t_first = std::max(1.0, std::ceil(t_start / a.sample_dt - 1e-9)) * a.sample_dt;
+  const double t_first = cg::first_sample_time(f, a);
   s.z_base = f.read_attr_double("/final", "z_base");
   if (s.t_to == 0) s.t_to = 1e300;
   if (2 * s.n_max >= a.grid().ny)
@@ -110,7 +92,7 @@ int stripes_fn(Context& ctx) {
   const auto frozen = f.read_integers("/final/frozen");
   const long grains = static_cast<long>(std::count(frozen.begin(), frozen.end(), 0LL));
   const double theta = std::atan2(a.gravity.x, -a.gravity.z) * 180.0 / 3.14159265358979323846;
-  const double kn = option_value(opts, "-dem_kn"), dt = f.read_attr_double("/final", "dt"),
+  const double kn = io::provenance_number(f, "-dem_kn"), dt = f.read_attr_double("/final", "dt"),
                t_end = f.read_attr_double("/final", "time");
 
   std::printf("dem stripes: %d blocks of %.4g (t = %.4g..%.4g), grid ny %d x nz %d; fit window t = %.4g..%.4g (%zu blocks)\n",

@@ -34,6 +34,10 @@ int fit_fn(Context& ctx) {
   const long seed = o.integer("-fit_seed", "bootstrap random seed", 1, io::int_at_least(0));
   const std::string mu_law = o.choice("-fit_mu_law", "mu(I) written to the YAML block", {"jop", "poly"}, "jop");
   const std::string phi_law = o.choice("-fit_phi_law", "Phi(I) written to the YAML block", {"quadratic", "linear"}, "quadratic");
+  const double t_from = o.real("-fit_t_from", "first block used: mid-time at or after this [sqrt(d/g)] (dem run outputs)", 0.0,
+                               io::non_negative());
+  const double t_to = o.real("-fit_t_to", "last block used: mid-time at or before this [sqrt(d/g)] (0: the run's end)", 0.0,
+                             io::non_negative());
   std::string yaml = o.string("-fit_yaml", "rheology YAML block (default: the output with _rheology.yaml)", "");
   o.end();
   ctx.check_options(false);
@@ -55,7 +59,10 @@ int fit_fn(Context& ctx) {
   for (const std::string& in : inputs) try {
       io::H5File h(in, io::H5File::Mode::read);
       accs.push_back(std::make_unique<cg::Accumulator>(cg::read_accumulator(h, "/cg")));
-      sources.emplace_back(*accs.back(), ex_base, ex_top);
+      const bool window = t_from > 0 || t_to > 0;
+      sources.emplace_back(*accs.back(), ex_base, ex_top,
+                           window ? cg::block_mid_times(*accs.back(), cg::first_sample_time(h, *accs.back())) : std::vector<double>{},
+                           t_from, t_to > 0 ? t_to : 1e300);
     } catch (const std::runtime_error& e) {
       throw io::InputError("'" + in + "': " + e.what());
     }
@@ -147,6 +154,8 @@ int fit_fn(Context& ctx) {
   }
   f.attr("/fit", "input", input);
   f.attr("/fit", "blocks", static_cast<long long>(nb));
+  f.attr("/fit", "t_from", t_from);
+  f.attr("/fit", "t_to", t_to);
   f.attr("/fit", "exclude_base", ex_base);
   f.attr("/fit", "exclude_top", ex_top);
   f.commit();
@@ -154,7 +163,9 @@ int fit_fn(Context& ctx) {
   std::ostringstream y;
   y.precision(10);
   y << "# stripes fit of " << input << ": " << fits[0].n << " cells (" << ex_base << " d above the base, " << ex_top
-    << " d below the surface), " << nb << " time blocks, " << reps << " block-bootstrap replicates\n";
+     << " d below the surface), " << nb << " time blocks"
+    << (t_from > 0 || t_to > 0 ? " with mid-times in [" + std::to_string(t_from) + ", " + (t_to > 0 ? std::to_string(t_to) : std::string("end")) + "]" : std::string())
+    << ", " << reps << " block-bootstrap replicates\n";
   for (int k = 0; k < 4; ++k) {
     const fit::Fit& x = fits[k];
     y << "#   " << what[k] << " " << x.family << ":";

@@ -1,5 +1,7 @@
 // HDF5 layout of the coarse-graining (docs/cg.md, docs/output.md): the same group serves as a
 // checkpoint (raw sums, bit for bit) and as the result (plus the derived fields and errors).
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "stripes/cg/fields.hpp"
@@ -75,6 +77,18 @@ void Accumulator::load(const io::H5File& f, const std::string& g) {
     blocks_.emplace_back(flat.begin() + b * n, flat.begin() + (b + 1) * n);
     block_n_.push_back(bn[b]);
   }
+}
+
+double first_sample_time(const io::H5File& f, const Accumulator& a) {
+  const double t_start = io::provenance_number(f, "-cg_t_start");
+  return std::max(1.0, std::ceil((std::isnan(t_start) ? 0.0 : t_start) / a.sample_dt - 1e-9)) * a.sample_dt;
+}
+
+std::vector<double> block_mid_times(const Accumulator& a, double t_first) {
+  std::vector<double> t;
+  for (std::size_t b = 0; b < a.block_samples().size(); ++b)
+    t.push_back(t_first + (static_cast<double>(b) * a.block() + 0.5 * (a.block_samples()[b] - 1.0)) * a.sample_dt);
+  return t;
 }
 
 Accumulator read_accumulator(const io::H5File& f, const std::string& g) {

@@ -71,9 +71,9 @@ StripeProfiles stripe_profiles(const Accumulator& a, double t_first, const Strip
   const std::size_t n = static_cast<std::size_t>(p.blocks) * g.ny;
   p.h.resize(n), p.u_s.resize(n), p.phi.resize(n), p.mass.resize(n);
   std::vector<double> rho(g.nz), px(g.nz);
+  p.t = block_mid_times(a, t_first);
   for (int b = 0; b < p.blocks; ++b) {
     const double ns = static_cast<double>(a.block_samples()[b]);
-    p.t.push_back(t_first + (b * a.block() + 0.5 * (ns - 1)) * a.sample_dt);
     const std::vector<double>& sum = a.block_sums()[b];
     for (int j = 0; j < g.ny; ++j) {
       double top = 0, mass = 0;

@@ -2,16 +2,30 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace stripes::fit {
 
-Source::Source(const cg::Accumulator& a, double exclude_base, double exclude_top) : acc_(&a) {
+Source::Source(const cg::Accumulator& a, double exclude_base, double exclude_top, const std::vector<double>& block_t,
+               double t_from, double t_to)
+    : acc_(&a) {
   const cg::Grid& g = a.grid();
+  const bool window = !block_t.empty();
+  if (window && block_t.size() != a.block_sums().size()) throw std::invalid_argument("Source: one time per block expected");
   for (std::size_t b = 0; b < a.block_sums().size(); ++b)  // the last block may be partial
-    if (a.block_samples()[b] == a.block()) blocks_.push_back(static_cast<int>(b));
+    if (a.block_samples()[b] == a.block() && (!window || (block_t[b] >= t_from && block_t[b] <= t_to)))
+      blocks_.push_back(static_cast<int>(b));
   if (blocks_.size() < 3)
-    throw std::runtime_error("fewer than 3 complete time blocks: average longer or shorten -cg_block_dt");
-  const cg::Fields all = cg::derive(a.sum(), a.samples(), g.cells());
+    throw std::runtime_error(std::string("fewer than 3 complete time blocks") + (window ? " in the time window" : "") +
+                             ": average longer or shorten -cg_block_dt");
+  // The mean fields of the blocks used: their raw sums added, then derived (as for the whole run).
+  std::vector<double> sum(a.block_sums()[blocks_[0]].size(), 0.0);
+  long samples = 0;
+  for (int b : blocks_) {
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += a.block_sums()[b][i];
+    samples += a.block_samples()[b];
+  }
+  const cg::Fields all = cg::derive(sum, samples, g.cells());
   cells_ = cells_of(all, g);
   keep_ = select_cells(cells_, all, g, exclude_base, exclude_top);
   for (int b : blocks_) per_block_.push_back(cells_of(cg::derive(a.block_sums()[b], a.block_samples()[b], g.cells()), g));

@@ -1,5 +1,7 @@
 #include "stripes/io/h5.hpp"
 
+#include <cmath>
+#include <sstream>
 #include <petscsys.h>
 
 #include <algorithm>
@@ -325,6 +327,21 @@ std::string utc_now() {
   char buf[32];
   std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buf;
+}
+
+double provenance_number(const H5File& f, const std::string& key) {
+  if (!f.has_attr("/", "options")) return NAN;
+  std::istringstream in(f.read_attr_string("/", "options"));
+  std::string w;
+  while (in >> w)
+    if (w == key && in >> w) {
+      try {
+        return std::stod(w);
+      } catch (...) {
+        return NAN;
+      }
+    }
+  return NAN;
 }
 
 void write_provenance(H5File& f, const Provenance& p) {

@@ -78,6 +78,24 @@ TEST(FitCli, ScatterAndARheologyBlockACaseReads) {
   EXPECT_GT(m, 0.7 * tan_t);
   EXPECT_LT(m, 1.3 * tan_t);
   EXPECT_LT(mis, 30.0);
+  // A time window (blocks of 5 from t = 20: mid-times ~22.5, 27.5, ...): [30, 50] keeps four blocks,
+  // [60, 70] fewer than three (refused, exit 2).
+  const std::string win = (dir / "win.h5").string();
+  ASSERT_EQ(sh("fit " + (dir / "fit.yaml").string() + " -output " + win + " -fit_yaml " + (dir / "win.yaml").string() +
+                   " -fit_mu_law poly -fit_bootstrap 20 -fit_t_from 30 -fit_t_to 50",
+               dir / "win.log"),
+            0)
+      << slurp(dir / "win.log");
+  {
+    io::H5File w(win, io::H5File::Mode::read);
+    EXPECT_EQ(w.read_attr_integer("/fit", "blocks"), 4);
+    EXPECT_EQ(w.read_attr_double("/fit", "t_from"), 30.0);
+  }
+  EXPECT_EQ(sh("fit " + (dir / "fit.yaml").string() + " -output " + (dir / "w2.h5").string() + " -fit_t_from 60 -fit_t_to 70",
+               dir / "w2.log"),
+            2 << 8)
+      << slurp(dir / "w2.log");
+  EXPECT_NE(slurp(dir / "w2.log").find("in the time window"), std::string::npos) << slurp(dir / "w2.log");
   std::error_code ec;
   fs::remove_all(dir, ec);
 }

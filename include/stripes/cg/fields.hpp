@@ -100,6 +100,11 @@ Estimate estimate(const Accumulator& a);
 void write_fields(io::H5File& f, const std::string& group, const Accumulator& a);
 // The accumulator stored in such a group (grid and kernel from its attributes).
 Accumulator read_accumulator(const io::H5File& f, const std::string& group);
+// Time of a's first sample in the run file f [sqrt(d/g)]: `dem run` samples on multiples of the
+// sampling interval, from the first step at or after -cg_t_start (its provenance; 0 when absent).
+double first_sample_time(const io::H5File& f, const Accumulator& a);
+// Mid-time of each of a's blocks (the last may be partial) given its first sample's time.
+std::vector<double> block_mid_times(const Accumulator& a, double t_first);
 
 // Steady uniform chute check on a z grid (or the y-average of a yz grid): the largest of
 // |sigma_az(z) - g_a int_z^top rho dz'| (a = x, z) over nodes at or above z_from, divided by the

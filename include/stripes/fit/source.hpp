@@ -13,8 +13,10 @@ namespace stripes::fit {
 
 class Source {
  public:
-  // throws std::runtime_error with fewer than 3 complete blocks
-  Source(const cg::Accumulator& a, double exclude_base, double exclude_top);
+  // The complete blocks whose mid-time (block_t, one per block) lies in [t_from, t_to]; all complete
+  // blocks when block_t is empty. Throws std::runtime_error with fewer than 3 of them.
+  Source(const cg::Accumulator& a, double exclude_base, double exclude_top, const std::vector<double>& block_t = {},
+         double t_from = 0, double t_to = 0);
   const std::vector<Cell>& cells() const { return cells_; }
   const std::vector<int>& selected() const { return keep_; }
   const std::vector<double>& mu_error() const { return mu_e_; }

@@ -61,6 +61,9 @@ struct Provenance {
   std::string case_file;
 };
 void write_provenance(H5File& f, const Provenance& p);
+// The number given to -key in a file's provenance `options` attribute ("-a 1 -b x ..."); NaN when
+// the key is absent, has no value or its value is not a number (also when f has no such attribute).
+double provenance_number(const H5File& f, const std::string& key);
 std::string utc_now();
 
 }  // namespace stripes::io
