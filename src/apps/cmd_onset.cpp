@@ -69,7 +69,7 @@ struct NeutralPoint {
 };
 
 void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, const AtAngle& c,
-              const stability::Quantised& q, const stability::Branches& br, const stability::ModeLocation& where_c,
+              const stability::Quantised& q, double theta_w, const stability::Branches& br, const stability::ModeLocation& where_c,
               const stability::Oblique& ob, const std::vector<NeutralPoint>& neutral) {
   io::H5File f(ctx.output_path, io::H5File::Mode::create);
   io::write_provenance(f, {ctx.command, ctx.case_file});
@@ -122,7 +122,7 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.attr("/onset", "n_nearest", static_cast<long long>(q.n_nearest));
   f.attr("/onset", "n_first", static_cast<long long>(q.n_first));
   f.attr("/onset", "n_first_growth", q.growth_first);
-  f.attr("/onset", "n_first_theta", r.theta_c + op.width_dtheta);
+  f.attr("/onset", "n_first_theta", theta_w);
   f.attr("/onset", "model", model::kind_name(c.p.physics.kind));
   f.attr("/onset", "surface_depth", op.branches.surface_depth);
   f.attr("/onset", "centroid_velocity", where_c.velocity.centroid);
@@ -266,7 +266,16 @@ int run(Context& ctx) {
   };
   const stability::Onset r = stability::find_onset(at, op.theta_min, op.theta_max, os);
   const auto at_c = at_angle(p, op.spectral, r.theta_c);  // its base state for the output
-  const auto above = at_angle(p, op.spectral, r.theta_c + op.width_dtheta);
+  // The width's modes are compared a little above θ_c; where no steady flow exists there (θ_c just
+  // below the angle where tan θ reaches the top of μ(I)), at the bracket's unstable end instead.
+  double theta_w = r.theta_c + op.width_dtheta;
+  std::shared_ptr<AtAngle> above;
+  try {
+    above = at_angle(p, op.spectral, theta_w);
+  } catch (const io::NoSolution&) {
+    theta_w = r.hi;
+    above = at_angle(p, op.spectral, theta_w);
+  }
   const auto q = stability::quantise(*above->d, r.k_c, op.width, op.width_span);
   stability::Branches br;
   if (op.branches.ranks > 0) br = stability::find_branches(at, op.theta_min, op.theta_max, op.branches);
@@ -318,11 +327,11 @@ int run(Context& ctx) {
   std::printf("width W = %g d (k_n = 2 pi n / W): n nearest k_c = %d (k = %.6g)\n", op.width, q.n_nearest,
               2 * M_PI * q.n_nearest / op.width);
   if (q.n_first > 0)
-    std::printf("at theta_c + %g deg, of n = %d..%d the fastest is n = %d (k = %.6g, Re sigma = %.3e: %s)\n", op.width_dtheta,
+    std::printf("at theta = %.6g deg (theta_c + %.3g), of n = %d..%d the fastest is n = %d (k = %.6g, Re sigma = %.3e: %s)\n", theta_w, theta_w - r.theta_c,
                 q.n.front(), q.n.back(), q.n_first, 2 * M_PI * q.n_first / op.width, q.growth_first,
                 q.growth_first > 0 ? "unstable" : "not yet unstable");
   else
-    std::printf("at theta_c + %g deg no mode of n = %d..%d is converged\n", op.width_dtheta, q.n.front(), q.n.back());
+    std::printf("at theta = %.6g deg (theta_c + %.3g) no mode of n = %d..%d is converged\n", theta_w, theta_w - r.theta_c, q.n.front(), q.n.back());
   for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
 
   auto where = [&](const stability::ModeLocation& w) {
@@ -373,7 +382,7 @@ int run(Context& ctx) {
       std::printf("neutral: h = %g d, no theta_c: %s\n", n.depth, n.why.c_str());
   }
 
-  write_h5(ctx, op, r, *at_c, q, br, where_c, ob, neutral);
+  write_h5(ctx, op, r, *at_c, q, theta_w, br, where_c, ob, neutral);
   if (!ctx.csv_path.empty()) {
     io::Csv csv(ctx.csv_path, {"theta", "max_growth_rate", "k_max", "at_edge", "verdict"});
     for (const auto& m : r.history) csv.row({m.theta, m.growth, m.k, m.at_edge ? 1.0 : 0.0}, {stability::verdict_name(m.verdict)});
