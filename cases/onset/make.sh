@@ -31,5 +31,11 @@ done
 # The prl2009 placeholder (cubic mu, quadratic Phi), rising branch: no onset in the range (exit 3).
 "$BIN" onset cases/prl2009.yaml -onset_theta_min 30 -onset_theta_max 38.5 -onset_branches 0 -onset_oblique_kx 0.2 \
   -output out/prl2009_onset.h5 || echo "prl2009: no onset in [30, 38.5] deg (exit $?)"
+# The rheology of our DEM's striped state (cases/stripes/striped_fit/, docs/stripes_dem.md): its onset
+# lies within 0.1 deg of the angle where tan(theta) reaches the top of its mu(I) (about 35 CPU s each).
+"$BIN" onset cases/stripes/striped_fit/t36_w120.yaml -onset_theta_min 31 -onset_theta_max 32.3 -onset_k_min 0.005 \
+  -output $D/striped_t36_w120.h5
+"$BIN" onset cases/stripes/striped_fit/t34.yaml -onset_theta_min 31.5 -onset_theta_max 33.0 -onset_k_min 0.005 \
+  -output $D/striped_t34.h5
 # The continuum rows of the validation table, from the files above and the refusals.
 /usr/bin/python3 $D/prediction.py "$BIN"

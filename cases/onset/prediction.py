@@ -16,12 +16,20 @@ import numpy as np
 BIN = sys.argv[1] if len(sys.argv) > 1 else "build/bin/stripes"
 D = "cases/onset"
 JOP = "cases/jop2006.yaml -flow_depth 20 -rheology_phi_max 0.65 -rheology_phi_slope"
-# name, case and options, depth [d], onset range [deg], onset file (reused when present)
+# name, the table's label, case and options, depth [d], onset range [deg], onset file (made by make.sh;
+# reused when present)
+STRIPED = "cases/stripes/striped_fit/"
 ROWS = [
-    ("dem_fitted", "cases/calibration/dem_fitted.yaml", 10.6, (22.5, 25.6), None),
-    ("jop2006_phi0.3", JOP + " 0.3", 20, (29, 30.8), "jop_h20.h5"),
-    ("jop2006_phi0.2", JOP + " 0.2", 20, (29.5, 31.5), "jop_slope02.h5"),
-    ("jop2006_phi0.3_mub1", JOP + " 0.3 -rheology_mu_b 1", 20, (27, 30.8), "jop_mub1.h5"),
+    ("dem_fitted", "DEM-fitted rheology (uniform chutes, 22–25°)", "cases/calibration/dem_fitted.yaml", 10.6,
+     (22.5, 25.6), None),
+    ("striped_t36_w120", "rheology of our DEM's striped state (36°, 8 × 120.15, t 230–280)",
+     STRIPED + "t36_w120.yaml", 24, (31, 32.3), "striped_t36_w120.h5"),
+    ("striped_t34", "rheology of our DEM's striped state (34°, 8 × 60.075, t 250–300)",
+     STRIPED + "t34.yaml", 22.4, (31.5, 33.0), "striped_t34.h5"),
+    ("jop2006_phi0.3", "jop2006_phi0.3 (not fitted)", JOP + " 0.3", 20, (29, 30.8), "jop_h20.h5"),
+    ("jop2006_phi0.2", "jop2006_phi0.2 (not fitted)", JOP + " 0.2", 20, (29.5, 31.5), "jop_slope02.h5"),
+    ("jop2006_phi0.3_mub1", "jop2006_phi0.3_mub1 (not fitted)", JOP + " 0.3 -rheology_mu_b 1", 20, (27, 30.8),
+     "jop_mub1.h5"),
 ]
 ENV = dict(os.environ, OMP_NUM_THREADS="1")
 
@@ -35,7 +43,7 @@ def onset(name, case, lo_hi, fname):
     path = os.path.join(D, fname) if fname else f"/tmp/prediction_{name}.h5"
     if not (fname and os.path.exists(path)):
         rc, msg = stripes("onset", *case.split(), "-onset_theta_min", str(lo_hi[0]), "-onset_theta_max", str(lo_hi[1]),
-                          "-onset_branches", "0", "-output", path)
+                          "-onset_k_min", "0.005", "-output", path)
         if rc == 3:
             return None, msg
         assert rc == 0, (name, rc, msg)
@@ -58,12 +66,12 @@ def onset(name, case, lo_hi, fname):
 
 def main():
     out = []
-    for name, case, h, lo_hi, fname in ROWS:
+    for name, label, case, h, lo_hi, fname in ROWS:
         r, why = onset(name, case, lo_hi, fname)
         rc37, msg37 = stripes("base", *case.split(), "-flow_theta", "37", "-output", f"/tmp/prediction_{name}_37.h5")
         note37 = "" if rc37 == 0 else f"at 37 deg {msg37}"
         assert rc37 != 0, "a steady flow at 37 deg: add its dispersion here"
-        row = dict(case=name, case_file=case, depth_d=h)
+        row = dict(case=name, label=label, case_file=case, depth_d=h)
         if r is None:
             row.update(theta_c_deg="NaN", k_c_per_d="NaN", lambda_c_over_h="NaN", sigma_at_37deg="NaN",
                        first_branch="none", well_posed_3d="", note=f"{why}; {note37}")
