@@ -269,6 +269,29 @@ TEST(Cli, OnsetPrintsItsHeadlines) {
   EXPECT_FALSE(f.read_doubles("/onset/curve/k").empty());
 }
 
+TEST(Cli, OnsetJustBelowTheEndOfSteadyFlow) {
+  // The striped-state rheology (cases/stripes/striped_fit) has no steady flow above atan(max mu);
+  // its onset lies 0.1 deg below. The width's modes, asked for 0.2 deg above theta_c, are compared at
+  // the bracket's unstable end instead of ending the command (it used to exit 3, "accelerating").
+  const std::string c = std::string(STRIPES_SOURCE_DIR) + "/cases/stripes/striped_fit/t36_w120.yaml";
+  const std::string out = tmpdir() + "/onset_top.h5";
+  const Out o = run("onset " + c + " -onset_theta_min 32.2 -onset_theta_max 32.3 -onset_branches 0 -onset_oblique_kx 0.2"
+                    " -onset_k_min 0.05 -onset_k_num 5 -onset_width_dtheta 0.2 -output " + out);
+  ASSERT_EQ(o.rc, 0) << o.text;
+  // max of the case's cubic mu(I) on its range, independently: the root of mu' = c1 + 2 c2 I + 3 c3 I^2
+  const double c1 = 2.84728549, c2 = -2.618073302, c3 = 0.7892038128, c0 = -0.3862087914;
+  const double I = (-2 * c2 - std::sqrt(4 * c2 * c2 - 12 * c3 * c1)) / (6 * c3);
+  const double top = std::atan(c0 + c1 * I + c2 * I * I + c3 * I * I * I) * 180 / M_PI;
+  stripes::io::H5File f(out, stripes::io::H5File::Mode::read);
+  const double theta_c = f.read_attr_double("/onset", "theta_c"), at = f.read_attr_double("/onset", "n_first_theta");
+  EXPECT_GT(theta_c, 32.2);
+  EXPECT_LT(theta_c, top);
+  EXPECT_GT(theta_c + 0.2, top);  // the asked angle has no steady flow ...
+  EXPECT_EQ(at, f.read_attr_double("/onset", "bracket_hi"));  // ... so the bracket's unstable end is used
+  EXPECT_LT(at, top);
+  EXPECT_NE(o.text.find("at theta = "), std::string::npos) << o.text;
+}
+
 TEST(Cli, IntegersThatDoNotFitAreRefused) {
   // Issue 12, row 2: 4294967320 used to wrap to 24.
   const Out o = run("base " + jop + " -column_degree 4294967320 -output " + tmpdir() + "/wrap.h5");
