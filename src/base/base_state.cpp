@@ -230,8 +230,11 @@ void set_incompressible_density(model::Physics& ph, const Branch& b) {
   if (ph.kind == model::Kind::incompressible && ph.dilatancy) ph.phi_const = ph.dilatancy->phi(b.I_theta);
 }
 
-double bagnold_velocity(double z, double h, double theta, double I, double phi) {
-  return (2.0 / 3.0) * I * std::sqrt(phi * std::cos(theta)) * (std::pow(h, 1.5) - std::pow(h - z, 1.5));
+double bagnold_velocity(double z, double h, double theta, double I, double phi, double p_min) {
+  if (!(p_min > 0)) return (2.0 / 3.0) * I * std::sqrt(phi * std::cos(theta)) * (std::pow(h, 1.5) - std::pow(h - z, 1.5));
+  // U' = I sqrt(P + P₀) with P = φ cos θ (h − z): the same integral, shifted by P₀.
+  const double a = phi * std::cos(theta);
+  return (2.0 / 3.0) * I / a * (std::pow(a * h + p_min, 1.5) - std::pow(a * (h - z) + p_min, 1.5));
 }
 
 Eigen::VectorXd initial_guess(const model::ColumnModel& m, const Branch& b) {
@@ -242,7 +245,7 @@ Eigen::VectorXd initial_guess(const model::ColumnModel& m, const Branch& b) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(L.steady_size());
   if (ph.kind == model::Kind::newtonian) return q;  // linear problem: one Newton step
   const double phi = ph.kind == model::Kind::compressible ? ph.dilatancy->phi(b.I_theta) : ph.phi_const;
-  for (int j = 0; j < L.nn; ++j) q(L.vel(0, j)) = bagnold_velocity(col.z_nodes()(j), h, ph.theta, b.I_theta, phi);
+  for (int j = 0; j < L.nn; ++j) q(L.vel(0, j)) = bagnold_velocity(col.z_nodes()(j), h, ph.theta, b.I_theta, phi, ph.p_min);
   for (int k = 0; k < L.nf; ++k)
     q(L.scalar(k)) = ph.kind == model::Kind::compressible ? phi : phi * ct * (h - col.z_flux()(k));
   return q;

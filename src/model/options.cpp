@@ -51,6 +51,11 @@ Rheology read_rheology(MPI_Comm comm, Kind kind, bool need_friction) {
     r.friction = build("rheology table", [&] { return rheology::make_tabulated_friction(I, mu); });
   }
 
+  // Read with the friction law: it is part of I, hence of μ(I), in models I and C alike.
+  r.p_min = o.real("-p_min",
+                   "minimum confining pressure P_0 in I = gamma_dot d / sqrt((p + P_0)/rho_s), stress still mu(I) p "
+                   "[rho_s g d] (0: off)",
+                   0.0, io::non_negative());
   const std::string dil = o.choice("-phi_law", "dilatancy law Phi(I)", {"linear", "quadratic", "table", "none"},
                                    kind == Kind::compressible ? "linear" : "none");
   if (dil == "linear") {
@@ -102,6 +107,7 @@ Physics read_physics(MPI_Comm comm) {
   ph.dilatancy = r.dilatancy;
   ph.eta = r.eta;
   ph.mu_b = r.mu_b;
+  ph.p_min = r.p_min;
   // The density is a parameter of the Newtonian film and of model I without a dilatancy law; with
   // one, model I takes Φ(I_θ) (set from the base state) and model C the field itself.
   const bool newtonian = ph.kind == Kind::newtonian;

@@ -111,6 +111,7 @@ Eigen::VectorXd ColumnModel::inertial_number_flux(const Eigen::VectorXd& q) cons
   const SteadyFields f = unpack(*this, q);
   Eigen::VectorXd I = Eigen::VectorXd::Zero(lay_.nf);
   if (ph_.kind == Kind::newtonian) return I;
+  const auto c = ph_.constitutive();
   for (int m = 0; m < lay_.nf; ++m) {
     if (ph_.kind == Kind::compressible) {
       I(m) = ph_.dilatancy->inverse(f.s(m));
@@ -118,7 +119,7 @@ Eigen::VectorXd ColumnModel::inertial_number_flux(const Eigen::VectorXd& q) cons
       Tensor<double> Dd{};
       double trD;
       const double gd = rheology::shear_rate(z_gradient<double>(row3(f.du_f, m)), Dd, trD);
-      I(m) = gd / std::sqrt(f.s(m));
+      I(m) = rheology::inertial_number_at(c, gd, f.s(m));
     }
   }
   return I;

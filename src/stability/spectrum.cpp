@@ -55,10 +55,11 @@ Band continuum_band(const model::ColumnModel& m, const Eigen::VectorXd& q0, doub
   b.re_max = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < kSamples; ++i) {
     const double Ii = std::max(I(i), 1e-12);
-    const double lam = i == kSamples - 1 || P(i) <= 0
-                           ? 0.0
-                           : phi(i) * rheology::nu(mu, Ii) * std::sqrt(P(i)) /
-                                 (Phi.dphi(Ii) * (4.0 / 3.0 * mu.mu(Ii) + ph.mu_b));
+    // γ̇/I = sqrt(P + P₀): with P₀ > 0 the band stops short of 0 at the surface.
+    const double conf = i == kSamples - 1 || P(i) <= 0 ? ph.p_min : P(i) + ph.p_min;
+    const double lam = conf <= 0 ? 0.0
+                                 : phi(i) * rheology::nu(mu, Ii) * std::sqrt(conf) /
+                                       (Phi.dphi(Ii) * (4.0 / 3.0 * mu.mu(Ii) + ph.mu_b));
     b.curve.emplace_back(lam, -kx * U(i));
     b.re_min = std::min(b.re_min, lam);
     b.re_max = std::max(b.re_max, lam);

@@ -33,8 +33,10 @@ Eigen::VectorXd generic_state(const model::ColumnModel& m) {
   return q;
 }
 
-double fd_check(model::Kind kind, column::Map map) {
+// p_min: the minimum confining pressure P₀ (0: the plain laws).
+double fd_check(model::Kind kind, column::Map map, double p_min = 0.0) {
   auto ph = test::glass_beads(kind);
+  ph.p_min = p_min;
   // Moderate degree: the top flux point then sits at p ~ 1e-2, where a finite-difference step of 1e-5
   // stays in the linear range (the tangent itself is exact at any degree).
   model::ColumnModel m(ph, column::Column(8, ph.depth, map));
@@ -143,8 +145,9 @@ Eigen::VectorXcd residual_harmonic(const model::ColumnModel& m, const Eigen::Vec
 
 // Largest deviation, column by column, of the assembled J and B from the harmonic of the residual
 // (Richardson over steps ε, 2ε cancels the O(ε²) term), relative to max(1, |column|).
-double fourier_check(model::Kind kind, column::Map map, double kx, double ky) {
+double fourier_check(model::Kind kind, column::Map map, double kx, double ky, double p_min = 0.0) {
   auto ph = test::glass_beads(kind);
+  ph.p_min = p_min;
   model::ColumnModel m(ph, column::Column(8, ph.depth, map));
   const auto& L = m.layout();
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(L.size());
@@ -178,15 +181,22 @@ constexpr double kWaveVectors[][2] = {{0.3, 0.7}, {0.0, 1.3}, {0.9, 0.0}};
 TEST(Tangent, MatchesFiniteDifferencesIncompressible) { EXPECT_LT(fd_check(model::Kind::incompressible, column::Map::sqrt_surface), 1e-7); }
 TEST(Tangent, MatchesFiniteDifferencesCompressible) { EXPECT_LT(fd_check(model::Kind::compressible, column::Map::sqrt_surface), 1e-7); }
 TEST(Tangent, MatchesFiniteDifferencesNewtonian) { EXPECT_LT(fd_check(model::Kind::newtonian, column::Map::linear), 1e-7); }
+TEST(Tangent, MatchesFiniteDifferencesWithMinimumConfiningPressure) {
+  EXPECT_LT(fd_check(model::Kind::incompressible, column::Map::sqrt_surface, 0.1), 1e-7);
+  EXPECT_LT(fd_check(model::Kind::compressible, column::Map::sqrt_surface, 0.1), 1e-7);
+}
 
-TEST(Tangent, StressTangentMatchesFiniteDifferences) {
-  // Pointwise: the Dual<10> derivative of σ(∇u, s) against central differences, full 3-D gradient.
-  auto ph = test::glass_beads(model::Kind::compressible);
-  ph.mu_b = 0.3;
+namespace {
+
+// Pointwise: the Dual<10> derivative of σ(∇u, s) against central differences, full 3-D gradient.
+// s0: φ (model C) or p (model I); p_min: P₀.
+void stress_tangent_check(model::Kind kind, double s0, double p_min) {
+  auto ph = test::glass_beads(kind);
+  ph.mu_b = kind == model::Kind::compressible ? 0.3 : 0.0;
+  ph.p_min = p_min;
   const auto c = ph.constitutive();
   using D = rheology::Dual<10>;
   const double G0[3][3] = {{0.01, 0.02, 0.3}, {-0.01, 0.005, 0.04}, {0.02, -0.03, -0.012}};
-  const double s0 = 0.55;
   rheology::Tensor<D> G{};
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) G[a][b] = D::variable(G0[a][b], model::StressSlots::grad(a, b));
@@ -205,6 +215,16 @@ TEST(Tangent, StressTangentMatchesFiniteDifferences) {
   }
 }
 
+}  // namespace
+
+TEST(Tangent, StressTangentMatchesFiniteDifferences) { stress_tangent_check(model::Kind::compressible, 0.55, 0.0); }
+TEST(Tangent, StressTangentMatchesFiniteDifferencesWithMinimumConfiningPressure) {
+  stress_tangent_check(model::Kind::compressible, 0.55, 0.2);
+  stress_tangent_check(model::Kind::incompressible, 0.4, 0.2);
+  // p far below P₀: the surface-layer regime the regularisation is for.
+  stress_tangent_check(model::Kind::incompressible, 0.01, 0.3);
+}
+
 TEST(Tangent, MatchesTheResidualHarmonicAtNonzeroWaveNumbersNewtonian) {
   for (const auto& k : kWaveVectors) EXPECT_LT(fourier_check(model::Kind::newtonian, column::Map::linear, k[0], k[1]), 1e-7);
 }
@@ -215,4 +235,8 @@ TEST(Tangent, MatchesTheResidualHarmonicAtNonzeroWaveNumbersIncompressible) {
 TEST(Tangent, MatchesTheResidualHarmonicAtNonzeroWaveNumbersCompressible) {
   for (const auto& k : kWaveVectors)
     EXPECT_LT(fourier_check(model::Kind::compressible, column::Map::sqrt_surface, k[0], k[1]), 1e-7);
+}
+TEST(Tangent, MatchesTheResidualHarmonicWithMinimumConfiningPressure) {
+  for (const auto kind : {model::Kind::incompressible, model::Kind::compressible})
+    EXPECT_LT(fourier_check(kind, column::Map::sqrt_surface, 0.3, 0.7, 0.1), 1e-7);
 }

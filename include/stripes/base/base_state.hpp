@@ -54,7 +54,7 @@ class NewtonFailure : public std::runtime_error {
 };
 
 // The uniform-I state of the continuum problem: φ = Φ(I_θ) (model C) or the layer's density,
-// lithostatic pressure p = φ cos θ (h − z), and Bagnold's velocity; zero for model N (linear).
+// lithostatic pressure p = φ cos θ (h − z), and Bagnold's velocity (with P₀ if set); zero for model N (linear).
 Eigen::VectorXd initial_guess(const model::ColumnModel& m, const Branch& b);
 
 // One damped Newton solve with options prefix `prefix` (-base_snes_stol, -base_snes_monitor, ...).
@@ -71,7 +71,9 @@ Result steady_state(const model::ColumnModel& m, const Branch& b, const Eigen::V
                     const std::string& prefix = "base_");
 inline Result steady_state(const model::ColumnModel& m, const Branch& b) { return steady_state(m, b, initial_guess(m, b)); }
 
-// Bagnold's profile for the local μ(I) law: U(z) = (2/3) I_θ sqrt(φ cos θ)(h^{3/2} − (h − z)^{3/2}).
-double bagnold_velocity(double z, double h, double theta, double I_theta, double phi);
+// Bagnold's profile for the local μ(I) law: U(z) = (2/3) I_θ sqrt(φ cos θ)(h^{3/2} − (h − z)^{3/2});
+// with a minimum confining pressure P₀ > 0 (U' = I_θ sqrt(P + P₀), P = φ cos θ (h − z), a = φ cos θ):
+// U(z) = (2/3) (I_θ/a) ((a h + P₀)^{3/2} − (a (h − z) + P₀)^{3/2}).
+double bagnold_velocity(double z, double h, double theta, double I_theta, double phi, double p_min = 0.0);
 
 }  // namespace stripes::base

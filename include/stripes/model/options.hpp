@@ -15,6 +15,7 @@ struct Rheology {
   std::shared_ptr<const rheology::DilatancyLaw> dilatancy;  // null when no Φ(I) is given
   double eta = 1.0;
   double mu_b = 0.0;
+  double p_min = 0.0;  // minimum confining pressure P₀ [ρ_s g d] (models I, C)
 };
 
 // -rheology_* (with which_model deciding which laws are required).

@@ -20,10 +20,11 @@ struct Physics {
   std::shared_ptr<const rheology::DilatancyLaw> dilatancy;
   double eta = 1.0;        // newtonian viscosity [ρ_s d sqrt(g d)]
   double mu_b = 0.0;       // bulk friction (compressible)
+  double p_min = 0.0;      // minimum confining pressure P₀ in I (models I, C) [ρ_s g d]
   double phi_const = 1.0;  // volume fraction of the incompressible models (N, I)
 
   rheology::Constitutive constitutive() const {
-    return {kind, friction.get(), dilatancy.get(), eta, mu_b};
+    return {kind, friction.get(), dilatancy.get(), eta, mu_b, p_min};
   }
   std::array<double, 3> gravity() const { return {std::sin(theta), 0.0, -std::cos(theta)}; }
 };

@@ -29,8 +29,9 @@ enum class Class { physical = 0, continuum = 1, unresolved = 2, infinite = 3 };
 std::string class_name(Class c);
 
 // The continuous spectrum of model C: local compaction relaxation, advected with the base flow,
-//   σ(z) = λ(z) − i kx U(z),  λ(z) = Φ ν(I) sqrt(P) / (Φ′(I) (4μ/3 + μ_b))   (docs/model.md §8.2),
-// for 0 <= z <= h; λ(h) = 0 since P(h) = 0. Empty for models N and I (no compaction dynamics).
+//   σ(z) = λ(z) − i kx U(z),  λ(z) = Φ ν(I) sqrt(P + P₀) / (Φ′(I) (4μ/3 + μ_b))   (docs/model.md §8.2),
+// for 0 <= z <= h; λ(h) = 0 since P(h) = 0 when P₀ = 0 (with P₀ > 0 the band ends short of 0).
+// Empty for models N and I (no compaction dynamics).
 struct Band {
   std::vector<cplx> curve;  // σ(z) on a fine z-grid, base to surface
   double re_min = 0, re_max = 0;
