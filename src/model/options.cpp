@@ -122,6 +122,17 @@ Physics read_physics(MPI_Comm comm) {
   return ph;
 }
 
+namespace {
+
+// The sqrt map resolves the μ(I) surface, where γ̇ ~ (h − z)^{1/2}. With P₀ > 0 the fields are smooth
+// in z there, and the sqrt map instead shows a spurious positive eigenvalue at short waves that decays
+// with the degree (docs/model.md §2.1): the linear map is the default then.
+const char* surface_map_default(const Physics& ph) {
+  return ph.kind == Kind::newtonian || ph.p_min > 0 ? "linear" : "sqrt";
+}
+
+}  // namespace
+
 column::Column read_column(MPI_Comm comm, const Physics& ph) {
   io::Options o(comm, "column_", "Column: depth discretization");
   const std::string method = o.choice("-method", "depth discretization: chebyshev (collocation), fd2 or fd4 "
@@ -130,7 +141,7 @@ column::Column read_column(MPI_Comm comm, const Physics& ph) {
   const PetscInt n = o.integer("-degree", "polynomial degree n, or number of cells for fd2/fd4 (n+1 nodes, n flux points)",
                                24, io::int_in(4, 2000));
   const std::string map = o.choice("-map", "depth map: linear (z = h xi) or sqrt (h - z = h (1 - xi)^2)",
-                                   {"linear", "sqrt"}, ph.kind == Kind::newtonian ? "linear" : "sqrt");
+                                   {"linear", "sqrt"}, surface_map_default(ph));
   o.end();
   return build("column", [&] {
     return column::Column(static_cast<int>(n), ph.depth, column::parse_map(map), column::parse_method(method));

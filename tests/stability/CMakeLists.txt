@@ -5,3 +5,4 @@ stripes_gtest(test_rollwaves PETSC LABELS verification SOURCES test_rollwaves.cp
 stripes_gtest(test_shortwave PETSC LABELS verification SOURCES test_shortwave.cpp)
 stripes_gtest(test_onset PETSC LABELS verification SOURCES test_onset.cpp)
 stripes_gtest(test_fd_spectrum PETSC LABELS verification SOURCES test_fd_spectrum.cpp)
+stripes_gtest(test_surface PETSC LABELS verification SOURCES test_surface.cpp)
