@@ -68,3 +68,13 @@ TEST(Stress, NoMinimumConfiningPressureIsThePlainLawToTheBit) {
       EXPECT_EQ(pressure_at(c, gd, x), (gd / x) * (gd / x));
     }
 }
+
+TEST(Stress, NewtonianIgnoresTheMinimumConfiningPressure) {
+  // Model N has no inertial number: σ = −p 𝟙 + η (G + Gᵀ) whatever P₀.
+  const Laws l;
+  const auto a = stress(l.of(Kind::newtonian, 0.0), simple_shear(0.2), 0.5);
+  const auto b = stress(l.of(Kind::newtonian, 0.3), simple_shear(0.2), 0.5);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(a[i][j], b[i][j]);
+  EXPECT_EQ(b[0][2], 0.2);  // η = 1
+}
