@@ -20,6 +20,15 @@ JOP="cases/jop2006.yaml -flow_depth 20 -rheology_phi_max 0.65 -rheology_phi_slop
   -output $D/jop_slope02.h5
 "$BIN" onset $JOP -rheology_mu_b 1.0 -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 \
   -onset_oblique_kx 0.2 -output $D/jop_mub1.h5
+# Surface regularisation: the minimum confining pressure P_0 (docs/model.md §2.1; linear depth map, the
+# default with P_0 > 0, and degrees up to 140 for the thin surface layer). docs/onset.md, "Surface regularisation".
+REG="-column_map linear -onset_max_degree 140 -onset_oblique_kx 0.2"
+for p in 0.01 0.03 0.1; do
+  "$BIN" onset $JOP $REG -rheology_p_min $p -onset_theta_min 29 -onset_theta_max 30.8 -output $D/jop_pmin$p.h5
+done
+"$BIN" onset $JOP $REG -rheology_p_min 0.3 -onset_theta_min 29.5 -onset_theta_max 30.8 -output $D/jop_pmin0.3.h5
+"$BIN" onset $JOP $REG -rheology_p_min 0.3 -rheology_mu_b 1 -onset_theta_min 29.5 -onset_theta_max 30.8 \
+  -output $D/jop_pmin0.3_mub1.h5
 # Model I: no onset (docs/model.md §12): the growth rate on a (theta, k) grid.
 for th in 22 25 28 30; do
   "$BIN" dispersion $JOP -flow_model I -flow_theta $th -dispersion_k_min 0.05 -dispersion_k_max 10 \
