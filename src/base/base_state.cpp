@@ -231,6 +231,7 @@ void set_incompressible_density(model::Physics& ph, const Branch& b) {
 }
 
 double bagnold_velocity(double z, double h, double theta, double I, double phi, double p_min) {
+  // P₀ = 0 keeps its own (algebraically equal) form: the earlier starts, hence states, to the bit.
   if (!(p_min > 0)) return (2.0 / 3.0) * I * std::sqrt(phi * std::cos(theta)) * (std::pow(h, 1.5) - std::pow(h - z, 1.5));
   // U' = I sqrt(P + P₀) with P = φ cos θ (h − z): the same integral, shifted by P₀.
   const double a = phi * std::cos(theta);
