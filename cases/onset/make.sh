@@ -4,6 +4,7 @@
 # (dilatancy slope, mu_b, model I, the non-monotonic prl2009 law) and the DEM-fitted rheology's
 # prediction (prediction.csv, written by hand from the messages). Cost: 3.6 CPU minutes in all (one core,
 # 2026-12-16; 7.7 min wall on the shared 2-core machine).
+# The surface-regularisation runs (jop_pmin*.h5) add 21 CPU minutes (2026-12-16, same machine, 43 min wall).
 # Usage: cases/onset/make.sh [path/to/stripes]   (from the repository root)
 set -e
 BIN=${1:-build/bin/stripes}
