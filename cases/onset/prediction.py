@@ -30,6 +30,9 @@ ROWS = [
     ("jop2006_phi0.2", "jop2006_phi0.2 (not fitted)", JOP + " 0.2", 20, (29.5, 31.5), "jop_slope02.h5"),
     ("jop2006_phi0.3_mub1", "jop2006_phi0.3_mub1 (not fitted)", JOP + " 0.3 -rheology_mu_b 1", 20, (27, 30.8),
      "jop_mub1.h5"),
+    # the surface regularisation (docs/onset.md): a minimum confining pressure P_0 = 0.3 rho_s g d
+    ("jop2006_phi0.3_pmin0.3_mub1", "jop2006_phi0.3_mub1, P₀ = 0.3 ρ_s g d (not fitted)",
+     JOP + " 0.3 -rheology_mu_b 1 -rheology_p_min 0.3 -column_map linear", 20, (29.5, 30.8), "jop_pmin0.3_mub1.h5"),
 ]
 ENV = dict(os.environ, OMP_NUM_THREADS="1")
 
