@@ -1,12 +1,17 @@
 // Forces and the contact law.
 //
-// Thread t owns the grains [i0, i1) (split_: a contiguous range of the cell-sorted arrays with
-// equal estimated work) and evaluates their pairs once (half list, Newton's third law). A reaction
-// on a grain it owns is added at once; a reaction on another thread's grain goes to a small buffer,
-// which the owner adds after a barrier, buffers taken in thread order. The grains no other thread
-// reacts on (late_ == 0) are kicked and drifted before the barrier, the others after it. No
-// atomics: the summation order is a function of the thread count only, so a run is bitwise
-// reproducible for a given thread count (and with one thread is exactly the serial algorithm).
+// Thread t owns the grains [i0, i1) (split_: a contiguous range of the cell-sorted arrays) and
+// evaluates their pairs once (half list, Newton's third law). Every grain's force is summed in one
+// order whatever the split: its weight, then the contributions of its pairs in list order (both
+// halves: as i and as j), then the flat wall. One thread does exactly that by adding each pair's
+// force at once. With several, a grain whose pairs all lie in its own thread's range (late_ == 0)
+// is still summed at once, in the same order; a grain that another thread's pairs react on (few:
+// those at the range boundaries) has every contribution, its own thread's too, written to the
+// thread's buffer in list order, and after a barrier the owner adds them, buffers in thread order
+// (= list order, since the ranges are). No atomics, and the bits do not depend on the split or the
+// thread count: 1, 2 or 3 threads give the same trajectory (tested). So the split may follow the
+// measured speed of the cores (System::balance), which a static split could not without changing
+// the bits.
 //
 // The pairs in contact are gathered into batches (structure of arrays) and the contact law runs
 // over a batch as one branch-free loop that the compiler vectorises; it is compiled for AVX-512,
@@ -285,6 +290,8 @@ void System::forces(bool kick, bool drift_after) {
   const std::uint8_t* FR = frozen_.data();
   const Pair* P = pairs_.data();
   const std::int32_t* S = start_.data();
+  const std::int32_t* LO = react_lo_.data();
+  const std::int32_t* HI = react_hi_.data();
   if (keep) pf_.resize(pairs_.size());
   V3* SH = shear_.data();
   std::uint8_t* TO = touch_.data();
@@ -294,6 +301,10 @@ void System::forces(bool kick, bool drift_after) {
   const int nt = threads();
   if (static_cast<int>(remote_.size()) < nt) remote_.resize(nt);
   if (split_.size() != static_cast<std::size_t>(nt) + 1) set_split(nt);  // thread count changed
+  late_.resize(x_.size());
+  std::uint8_t* LT = late_.data();
+  busy_.resize(nt);
+  double* BUSY = busy_.data();
   const std::size_t* SPL = split_.data();
   double maxov = 0;
   const double ts = static_cast<double>(step_ + 1 - build_step_) * d_.dt;  // for the next drift
@@ -301,7 +312,9 @@ void System::forces(bool kick, bool drift_after) {
 #pragma omp parallel num_threads(nt) reduction(max : maxov, maxd, maxs)
   {
     const int t = omp_get_thread_num(), tn = omp_get_num_threads();
+    const double t_begin = tn > 1 ? omp_get_wtime() : 0.0;
     const std::size_t i0 = SPL[t], i1 = SPL[t + 1];
+    const std::int32_t a0 = static_cast<std::int32_t>(i0), a1 = static_cast<std::int32_t>(i1);
     std::vector<Remote>& out = remote_[t];
     out.clear();
     Batch b;
@@ -321,18 +334,27 @@ void System::forces(bool kick, bool drift_after) {
         const V3 fp{b.fx[q], b.fy[q], b.fz[q]}, tp{b.tx[q], b.ty[q], b.tz[q]};
         if (keep) PF[k] = fp;
         maxov = std::max(maxov, b.ov[q]);
-        F[i].x += fp.x, F[i].y += fp.y, F[i].z += fp.z;
-        T[i].x += tp.x, T[i].y += tp.y, T[i].z += tp.z;
-        if (static_cast<std::size_t>(j) >= i0 && static_cast<std::size_t>(j) < i1) {  // in this thread's range
+        if (!LT[i]) {
+          F[i].x += fp.x, F[i].y += fp.y, F[i].z += fp.z;
+          T[i].x += tp.x, T[i].y += tp.y, T[i].z += tp.z;
+        } else {
+          out.push_back({i, fp, tp});
+        }
+        if (j >= a0 && j < a1 && !LT[j]) {  // in this thread's range, and summed at once
           F[j].x -= fp.x, F[j].y -= fp.y, F[j].z -= fp.z;
           T[j].x += tp.x, T[j].y += tp.y, T[j].z += tp.z;
-        } else {
-          out.push_back({j, fp, tp});
+        } else {  // F - f is F + (-f), bit for bit
+          out.push_back({j, {-fp.x, -fp.y, -fp.z}, tp});
         }
       }
       b.n = 0;
     };
-    for (std::size_t i = i0; i < i1; ++i) F[i] = FR[i] ? V3{} : mg, T[i] = {};
+    // a grain is late when a pair of another range reacts on it (react_lo_/hi_: the lowest and
+    // highest first grain of the pairs listing it second)
+    for (std::size_t i = i0; i < i1; ++i) {
+      F[i] = FR[i] ? V3{} : mg, T[i] = {};
+      LT[i] = tn > 1 && (LO[i] < a0 || HI[i] >= a1);
+    }
     const PairScan scan{X, P, S, SH, TO, keep ? PF : nullptr, lx, ly, hx, hy};
 #ifdef STRIPES_DEM_AVX512
     if (have_avx512()) scan_avx512(scan, i0, i1, b, flush);
@@ -341,24 +363,26 @@ void System::forces(bool kick, bool drift_after) {
     scan_scalar(scan, i0, i1, b, flush);
 #endif
     if (b.n) flush();
-    if (wall)
-      for (std::size_t i = i0; i < i1; ++i) {
-        const V3 xi = X[i], vi = V[i], wi = W[i];
-        if (FR[i] || xi.z >= wz) continue;
-        // flat plane, infinitely massive; viscous friction capped by Coulomb
-        const double del = wz - xi.z;
-        const double fnz = kn * del - m * gn * vi.z;
-        const double vcx = vi.x - R * wi.y, vcy = vi.y + R * wi.x;  // velocity of the contact point
-        double ftx = -m * gn * vcx, fty = -m * gn * vcy;
-        const double ft2 = ftx * ftx + fty * fty, lim = mu * std::fabs(fnz);
-        if (ft2 > lim * lim) {
-          const double a = lim / std::sqrt(ft2);
-          ftx *= a, fty *= a;
-        }
-        F[i].x += ftx, F[i].y += fty, F[i].z += fnz;
-        T[i].x += R * fty, T[i].y -= R * ftx;
-        maxov = std::max(maxov, del);
+    // flat plane, infinitely massive; viscous friction capped by Coulomb
+    auto on_wall = [&](std::size_t i) {
+      const V3 xi = X[i], vi = V[i], wi = W[i];
+      if (FR[i] || xi.z >= wz) return;
+      const double del = wz - xi.z;
+      const double fnz = kn * del - m * gn * vi.z;
+      const double vcx = vi.x - R * wi.y, vcy = vi.y + R * wi.x;  // velocity of the contact point
+      double ftx = -m * gn * vcx, fty = -m * gn * vcy;
+      const double ft2 = ftx * ftx + fty * fty, lim = mu * std::fabs(fnz);
+      if (ft2 > lim * lim) {
+        const double a = lim / std::sqrt(ft2);
+        ftx *= a, fty *= a;
       }
+      F[i].x += ftx, F[i].y += fty, F[i].z += fnz;
+      T[i].x += R * fty, T[i].y -= R * ftx;
+      maxov = std::max(maxov, del);
+    };
+    if (wall)
+      for (std::size_t i = i0; i < i1; ++i)
+        if (!LT[i]) on_wall(i);
     // The grains that receive no reaction from another thread are complete: their kick and drift
     // need not wait for the barrier (the same arithmetic as after it).
     if (kick) {
@@ -366,23 +390,28 @@ void System::forces(bool kick, bool drift_after) {
       maxd = d.d2, maxs = d.s2;
     }
     if (tn > 1) {
+      const double t_wait = omp_get_wtime();
 #pragma omp barrier
-      for (int u = 0; u < tn; ++u) {
-        if (u == t) continue;
+      const double t_resume = omp_get_wtime();
+      for (int u = 0; u < tn; ++u)  // thread order is list order
         for (const Remote& r : remote_[u])
-          if (static_cast<std::size_t>(r.j) >= i0 && static_cast<std::size_t>(r.j) < i1) {
-            F[r.j].x -= r.f.x, F[r.j].y -= r.f.y, F[r.j].z -= r.f.z;
+          if (r.j >= a0 && r.j < a1) {
+            F[r.j].x += r.f.x, F[r.j].y += r.f.y, F[r.j].z += r.f.z;
             T[r.j].x += r.t.x, T[r.j].y += r.t.y, T[r.j].z += r.t.z;
           }
-      }
+      if (wall)
+        for (std::size_t i = i0; i < i1; ++i)
+          if (LT[i]) on_wall(i);
       if (kick) {
         const Displacement d = kick_drift(i0, i1, ts, true, drift_after, 2);
         maxd = std::max(maxd, d.d2), maxs = std::max(maxs, d.s2);
       }
+      BUSY[t] = (t_wait - t_begin) + (omp_get_wtime() - t_resume);
     }
   }
   max_overlap_ = maxov;
   if (drift_after) disp_ = {maxd, maxs};
+  if (nt > 1) balance(nt);
 }
 
 }  // namespace stripes::dem

@@ -12,7 +12,10 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "detail.hpp"
@@ -246,6 +249,13 @@ void System::build_list() {
     if (keep_pair_forces_) std::fill(pf_.begin() + offset[t], pf_.begin() + offset[t] + pos, V3{});
   }
   start_[0] = 0;
+  react_lo_.assign(n, INT32_MAX);
+  react_hi_.assign(n, -1);
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const Pair p = pairs_[k];
+    react_lo_[p.j] = std::min(react_lo_[p.j], p.i);
+    react_hi_[p.j] = std::max(react_hi_[p.j], p.i);
+  }
   set_split(threads());
 }
 
@@ -294,30 +304,48 @@ void System::hand_over_springs() {
   }
 }
 
-// Ranges of grains with equal estimated work (dense bottom, dilute top): a function of the state at
-// the last build only, so the summation order stays reproducible for a given thread count.
+// Ranges of grains with the shares share_ of the estimated work (dense bottom, dilute top; equal
+// shares to begin with). The split does not enter the bits (forces.cpp), so it may change at any step.
 void System::set_split(int nt) {
   const std::size_t n = x_.size();
+  work_sum_.resize(n + 1);
+  work_sum_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) work_sum_[i + 1] = work_sum_[i] + work_[i];
+  if (share_.size() != static_cast<std::size_t>(nt)) share_.assign(nt, 1.0 / nt);
   split_.assign(nt + 1, 0);
   split_[nt] = n;
-  double total = 0;
-  for (std::size_t i = 0; i < n; ++i) total += work_[i];
   double acc = 0;
-  int u = 1;
-  for (std::size_t i = 0; i < n && u < nt; ++i) {
-    while (u < nt && acc >= total * u / nt) split_[u++] = i;
-    acc += work_[i];
+  for (int u = 1; u < nt; ++u) {
+    acc += share_[u - 1];
+    const double target = acc * work_sum_[n];
+    split_[u] = static_cast<std::size_t>(std::lower_bound(work_sum_.begin(), work_sum_.end(), target) - work_sum_.begin());
+    split_[u] = std::clamp(split_[u], split_[u - 1], n);
   }
-  while (u < nt) split_[u++] = n;
-  // grains that receive a reaction from another thread's pairs: kicked after the barrier
-  late_.assign(n, 0);
-  if (nt > 1)
-    for (int t = 0; t < nt; ++t)
-      for (std::size_t i = split_[t]; i < split_[t + 1]; ++i)
-        for (std::int32_t k = start_[i]; k < start_[i + 1]; ++k) {
-          const std::size_t j = static_cast<std::size_t>(pairs_[k].j);
-          if (j < split_[t] || j >= split_[t + 1]) late_[j] = 1;
-        }
+}
+
+// Dynamic balance: the core that was slower at the last force evaluation gets less work at the next.
+// The target shares would have equalised the measured busy times (seconds per unit of estimated
+// work, per thread); the shares move a tenth of the way there, at most 1% of the work per step, so
+// that a stray interruption of one step does not throw the split about. A virtual core that slows
+// down for a while thus hands work to the other one instead of keeping it waiting at every barrier.
+void System::balance(int nt) {
+  static const bool off = std::getenv("STRIPES_DEM_STATIC_SPLIT") != nullptr;
+  if (off || busy_.size() != static_cast<std::size_t>(nt) || share_.size() != static_cast<std::size_t>(nt) ||
+      split_.size() != static_cast<std::size_t>(nt) + 1 || work_sum_.size() != x_.size() + 1)
+    return;
+  std::vector<double> speed(nt);
+  double total = 0;
+  for (int t = 0; t < nt; ++t) {
+    const double w = work_sum_[split_[t + 1]] - work_sum_[split_[t]];
+    if (!(w > 0) || !(busy_[t] > 0)) return;
+    speed[t] = w / busy_[t];
+    total += speed[t];
+  }
+  for (int t = 0; t < nt; ++t) share_[t] += std::clamp(0.1 * (speed[t] / total - share_[t]), -0.01, 0.01);
+  double s = 0;
+  for (double x : share_) s += x;
+  for (double& x : share_) x /= s;
+  set_split(nt);
 }
 
 }  // namespace stripes::dem

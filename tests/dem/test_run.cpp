@@ -197,6 +197,22 @@ TEST(DemRun, VectorAndScalarPairScansGiveTheSameBits) {
   expect_same_final(a, b);
 }
 
+// `-dem_threads 1` and `-dem_threads 2` give the same trajectory, bit for bit: every grain's force
+// is summed in one order whatever the thread split (docs/dem.md, threading). 700 grains, so that
+// the run takes the parallel path (below 512 it is serial on any thread count).
+TEST(DemRun, OneAndTwoThreadsGiveTheSameBits) {
+  const std::string a = (workdir() / "threads1.h5").string(), b = (workdir() / "threads2.h5").string();
+  const std::vector<std::string> common = {"-dem_n", "700", "-dem_t_end", "3", "-dem_fresh", "-dem_checkpoint_dt", "0"};
+  auto with = [&](const char* nt) {
+    std::vector<std::string> x = common;
+    x.insert(x.end(), {"-dem_threads", nt});
+    return x;
+  };
+  ASSERT_EQ(run(run_args(a, with("1")), "threads1.log"), 0) << slurp(workdir() / "threads1.log");
+  ASSERT_EQ(run(run_args(b, with("2")), "threads2.log"), 0) << slurp(workdir() / "threads2.log");
+  expect_same_final(a, b);
+}
+
 // The peer code as the reference: from the same developed start (written by `bench dem` as a LAMMPS
 // data file), LAMMPS's gran/hooke/history and our DEM agree on the kinetic energy of the flowing
 // grains to 10 digits after 300 steps, on 1 and 2 cores (measured: all 10 printed digits; chaos

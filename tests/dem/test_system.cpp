@@ -135,7 +135,11 @@ TEST(DemSystem, SettledPileBasalForceEqualsWeight) {
   EXPECT_LT(s.max_overlap(), 0.01);
 }
 
-TEST(DemSystem, SameBitsForAGivenThreadCount) {
+// Every grain's force is summed in one order (its weight, its pairs in list order, the wall)
+// whatever the thread split, and the split follows the measured speed of the cores: 1, 2 and 3
+// threads, and two runs on 2 threads (whose splits move with the timings), give the same bits
+// after 600 steps of a falling, colliding, then sliding pile (900 grains: the parallel path).
+TEST(DemSystem, SameBitsOnAnyThreadCount) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     System s = dropped(12, 30.0, 5, 900, 0.5);
@@ -143,23 +147,23 @@ TEST(DemSystem, SameBitsForAGivenThreadCount) {
     return s.state();
   };
   const int nt = omp_get_max_threads();
-  const auto a = run(2), b = run(2), c = run(1), d = run(1);
+  const auto a = run(2), b = run(2), c = run(1), d = run(3);
   omp_set_num_threads(nt);
-  EXPECT_TRUE(same_bits(a.x, b.x));
-  EXPECT_TRUE(same_bits(a.v, b.v));
-  EXPECT_TRUE(same_bits(a.w, b.w));
-  EXPECT_TRUE(same_bits(a.shear, b.shear));
-  EXPECT_TRUE(same_bits(c.x, d.x));
-  EXPECT_TRUE(same_bits(c.w, d.w));
-  // 1 and 2 threads sum the reactions on grains at the thread boundary in another order: the
-  // trajectories agree to round-off at first (then diverge, as any chaotic system does).
-  EXPECT_EQ(a.tag.size(), c.tag.size());
+  EXPECT_GT(a.step, 0);
+  for (const auto* o : {&b, &c, &d}) {
+    ASSERT_EQ(a.tag, o->tag);
+    EXPECT_TRUE(same_bits(a.x, o->x));
+    EXPECT_TRUE(same_bits(a.v, o->v));
+    EXPECT_TRUE(same_bits(a.w, o->w));
+    EXPECT_TRUE(same_bits(a.f, o->f));
+    EXPECT_TRUE(same_bits(a.shear, o->shear));
+  }
 }
 
 // 1 and 2 threads: from the same settled pile (contacts across the thread boundary and across the
-// periodic seams of the cell layers), one step gives the same forces up to the summation order of
-// the reactions at the boundary. A reaction applied by the wrong thread is lost or raced: an O(1)
-// change of a force.
+// periodic seams of the cell layers), one step gives the same forces, bit for bit. A reaction
+// applied by the wrong thread is lost or raced (an O(1) change of a force), one summed out of list
+// order changes the last bits.
 TEST(DemSystem, OneAndTwoThreadsGiveTheSameForces) {
   const int nt = omp_get_max_threads();
   omp_set_num_threads(1);
@@ -186,7 +190,8 @@ TEST(DemSystem, OneAndTwoThreadsGiveTheSameForces) {
   std::printf("1 vs 2 threads, one step from a pile with %zu pairs: max |dF| = %.3e (max |F| = %.3g)\n",
               a.pairs().size(), df, fmax);
   EXPECT_GT(a.pairs().size(), 2000u);
-  EXPECT_LT(df, 1e-12 * fmax);
+  EXPECT_TRUE(same_bits(a.f(), b.f()));
+  EXPECT_TRUE(same_bits(a.torque(), b.torque()));
 }
 
 // run(n) fuses each step's closing half kick with the next step's opening kick and drift: the

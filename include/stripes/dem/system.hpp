@@ -153,7 +153,8 @@ class System {
   void bin(const std::vector<V3>& pos);  // cells_, cstart_ and perm_ (new -> old) for `pos`
   void build_list();                     // from xref_, which must be in cell order
   void hand_over_springs();              // old list (old indices) -> new list, through perm_
-  void set_split(int threads);           // split_: equal estimated work per thread
+  void set_split(int threads);           // split_ from share_ of the estimated work
+  void balance(int threads);             // share_ (and split_) from the threads' measured busy times
   void set_stream();                     // stream_ from the velocities at a build
   int threads() const;
   std::pair<std::size_t, std::size_t> own_range(int t, int nt) const;
@@ -188,10 +189,15 @@ class System {
     std::int32_t j;
     V3 f, t;
   };
-  std::vector<std::vector<Remote>> remote_;  // per thread: reactions on other threads' grains
+  std::vector<std::vector<Remote>> remote_;  // per thread: contributions to late grains, list order
   std::vector<double> work_;         // per grain: estimated force work, from the last build
+  std::vector<double> work_sum_;     // prefix sums of work_ (size n + 1)
+  std::vector<double> share_;        // per thread: its share of the work (balance; not in the bits)
+  std::vector<double> busy_;         // per thread: seconds of work in the last force evaluation
   std::vector<std::size_t> split_;   // per thread: first grain of its range (drift and forces)
   std::vector<std::uint8_t> late_;   // per grain: 1 if another thread's pairs react on it
+  // per grain: lowest and highest first grain of the pairs that list it second (none: max, -1)
+  std::vector<std::int32_t> react_lo_, react_hi_;
   Cells cells_;
   // The mean-flow frame of the rebuild test: velocity (x, y) per cell layer at the last build, its
   // largest jump between adjacent layers, the step of the last build.
