@@ -199,10 +199,13 @@ TEST(DemRun, VectorAndScalarPairScansGiveTheSameBits) {
 
 // `-dem_threads 1` and `-dem_threads 2` give the same trajectory, bit for bit: every grain's force
 // is summed in one order whatever the thread split (docs/dem.md, threading). 700 grains, so that
-// the run takes the parallel path (below 512 it is serial on any thread count).
+// the run takes the parallel path (below 512 it is serial on any thread count), at 20 deg, so that
+// the column lands into a dense pile whose grains at the thread boundary have several contacts
+// (the former static split's order, measured: 1 and 2 threads part at t = 3.5, by 4.9 d at t = 6).
 TEST(DemRun, OneAndTwoThreadsGiveTheSameBits) {
   const std::string a = (workdir() / "threads1.h5").string(), b = (workdir() / "threads2.h5").string();
-  const std::vector<std::string> common = {"-dem_n", "700", "-dem_t_end", "3", "-dem_fresh", "-dem_checkpoint_dt", "0"};
+  const std::vector<std::string> common = {"-dem_n", "600", "-dem_theta", "20", "-dem_t_end", "4.5",
+                                           "-dem_fresh", "-dem_checkpoint_dt", "0"};
   auto with = [&](const char* nt) {
     std::vector<std::string> x = common;
     x.insert(x.end(), {"-dem_threads", nt});
