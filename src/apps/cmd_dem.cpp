@@ -241,9 +241,8 @@ int run_fn(Context& ctx) {
         dem::steps_for(spec.t_start, d.dt));
     observers.push_back(cgo.get());
   }
-  int threads_then = 0;
   bool resumed = false;
-  if (!c.fresh) resumed = dem::read_checkpoint(cfg.checkpoint_path, cfg, s, series, observers, &threads_then);
+  if (!c.fresh) resumed = dem::read_checkpoint(cfg.checkpoint_path, cfg, s, series, observers, nullptr);
   if (!resumed) s.setup();
   std::printf("dem run: %zu grains (%zu base), box %.4g x %.4g, theta %.3g deg; k_n %.4g, e %.3g (base %.4f), mu %.3g, "
               "k_t/k_n %.4g, gamma_t %.4g; t_c %.5g, dt %.5g; skin %.3g; %d threads\n",
@@ -252,11 +251,6 @@ int run_fn(Context& ctx) {
   if (resumed) {
     std::printf("dem run: resuming from %s at step %ld (t = %.4f)\n", cfg.checkpoint_path.c_str(), s.step_count(),
                 s.time());
-    if (threads_then != cfg.threads)
-      std::fprintf(stderr,
-                   "dem run: warning: the checkpoint was written with %d threads, this run has %d: the continuation "
-                   "is valid but not bitwise the one an uninterrupted run would give\n",
-                   threads_then, cfg.threads);
   }
   std::fflush(stdout);
   dem::install_stop_handlers();  // from here a signal means "checkpoint and stop"; before, nothing was lost
