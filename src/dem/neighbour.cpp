@@ -249,6 +249,9 @@ void System::build_list() {
     if (keep_pair_forces_) std::fill(pf_.begin() + offset[t], pf_.begin() + offset[t] + pos, V3{});
   }
   start_[0] = 0;
+  work_sum_.resize(n + 1);
+  work_sum_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) work_sum_[i + 1] = work_sum_[i] + work_[i];
   react_lo_.assign(n, INT32_MAX);
   react_hi_.assign(n, -1);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
@@ -308,9 +311,6 @@ void System::hand_over_springs() {
 // shares to begin with). The split does not enter the bits (forces.cpp), so it may change at any step.
 void System::set_split(int nt) {
   const std::size_t n = x_.size();
-  work_sum_.resize(n + 1);
-  work_sum_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) work_sum_[i + 1] = work_sum_[i] + work_[i];
   if (share_.size() != static_cast<std::size_t>(nt)) share_.assign(nt, 1.0 / nt);
   split_.assign(nt + 1, 0);
   split_[nt] = n;
