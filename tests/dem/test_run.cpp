@@ -201,10 +201,10 @@ TEST(DemRun, VectorAndScalarPairScansGiveTheSameBits) {
 // is summed in one order whatever the thread split (docs/dem.md, threading). 700 grains, so that
 // the run takes the parallel path (below 512 it is serial on any thread count), at 20 deg, so that
 // the column lands into a dense pile whose grains at the thread boundary have several contacts
-// (the former static split's order, measured: 1 and 2 threads part at t = 3.5, by 4.9 d at t = 6).
+// (the former static split's order, measured: 1 and 2 threads part at t = 3.5, by 9e-8 d at t = 4).
 TEST(DemRun, OneAndTwoThreadsGiveTheSameBits) {
   const std::string a = (workdir() / "threads1.h5").string(), b = (workdir() / "threads2.h5").string();
-  const std::vector<std::string> common = {"-dem_n", "600", "-dem_theta", "20", "-dem_t_end", "4.5",
+  const std::vector<std::string> common = {"-dem_n", "600", "-dem_theta", "20", "-dem_t_end", "4",
                                            "-dem_fresh", "-dem_checkpoint_dt", "0"};
   auto with = [&](const char* nt) {
     std::vector<std::string> x = common;
@@ -214,6 +214,13 @@ TEST(DemRun, OneAndTwoThreadsGiveTheSameBits) {
   ASSERT_EQ(run(run_args(a, with("1")), "threads1.log"), 0) << slurp(workdir() / "threads1.log");
   ASSERT_EQ(run(run_args(b, with("2")), "threads2.log"), 0) << slurp(workdir() / "threads2.log");
   expect_same_final(a, b);
+  // the split kept at equal estimated work instead of following the cores: the same bits again
+  const std::string c = (workdir() / "threads2_static.h5").string();
+  ::setenv("STRIPES_DEM_STATIC_SPLIT", "1", 1);
+  const int rc = run(run_args(c, with("2")), "threads2_static.log");
+  ::unsetenv("STRIPES_DEM_STATIC_SPLIT");
+  ASSERT_EQ(rc, 0) << slurp(workdir() / "threads2_static.log");
+  expect_same_final(a, c);
 }
 
 // The peer code as the reference: from the same developed start (written by `bench dem` as a LAMMPS
