@@ -198,7 +198,7 @@ TEST(DemRun, VectorAndScalarPairScansGiveTheSameBits) {
 }
 
 // `-dem_threads 1` and `-dem_threads 2` give the same trajectory, bit for bit: every grain's force
-// is summed in one order whatever the thread split (docs/dem.md, threading). 700 grains, so that
+// is summed in one order whatever the thread split (docs/dem.md, threading). 641 grains, so that
 // the run takes the parallel path (below 512 it is serial on any thread count), at 20 deg, so that
 // the column lands into a dense pile whose grains at the thread boundary have several contacts
 // (the former static split's order, measured: 1 and 2 threads part at t = 3.5, by 9e-8 d at t = 4).
