@@ -68,6 +68,29 @@ struct NeutralPoint {
   std::string why;
 };
 
+std::vector<double> ky_of(const std::vector<stability::Point>& pts) {
+  std::vector<double> k;
+  for (const auto& pt : pts) k.push_back(pt.ky);
+  return k;
+}
+
+// The verdict columns of a table of points at theta_c: the answer (NaN where none), the candidate it
+// was decided on, whether it converged, the verdict.
+void write_points(io::H5File& f, const std::string& g, const std::vector<stability::Point>& pts) {
+  std::vector<double> gr, fr, cre, conv;
+  std::vector<long long> verdict;
+  for (const auto& pt : pts) {
+    const auto sg = stability::reported_sigma(pt);
+    gr.push_back(sg.real()), fr.push_back(sg.imag()), cre.push_back(pt.sigma.real());
+    conv.push_back(pt.converged), verdict.push_back(static_cast<long long>(pt.verdict));
+  }
+  f.write(g + "/growth_rate", gr, "sqrt(g/d)", "Re sigma of the converged leading eigenvalue at theta_c (NaN: no converged answer)");
+  f.write(g + "/frequency", fr, "sqrt(g/d)", "Im sigma of the same");
+  f.write(g + "/candidate_re", cre, "sqrt(g/d)", "Re sigma of the leading candidate (converged or not)");
+  f.write(g + "/converged", conv, "1", "1 when the leading candidate is converged");
+  f.write(g + "/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
+}
+
 void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, const AtAngle& c,
               const stability::Quantised& q, double theta_w, const stability::Branches& br, const stability::ModeLocation& where_c,
               const stability::Oblique& ob, const std::vector<NeutralPoint>& neutral) {
@@ -88,24 +111,9 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.write("/onset/k_max", k, "1/d", "its wavenumber k_y");
   f.write("/onset/at_edge", edge, "1", "1 when k_max sits at an end of the k-range");
   f.write("/onset/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved (over the points evaluated)");
-  std::vector<double> ck, cg, cf, ccr, cc;
-  std::vector<long long> cv;
-  for (const auto& pt : r.at_c.points) {
-    const auto sg = stability::reported_sigma(pt);
-    ck.push_back(pt.ky);
-    cg.push_back(sg.real());
-    cf.push_back(sg.imag());
-    ccr.push_back(pt.sigma.real());
-    cc.push_back(pt.converged);
-    cv.push_back(static_cast<long long>(pt.verdict));
-  }
   f.group("/onset/curve");
-  f.write("/onset/curve/k", ck, "1/d", "wavenumbers evaluated at theta_c, ascending");
-  f.write("/onset/curve/growth_rate", cg, "sqrt(g/d)", "Re sigma of the converged leading eigenvalue at theta_c (NaN: no converged answer)");
-  f.write("/onset/curve/frequency", cf, "sqrt(g/d)", "Im sigma of the same");
-  f.write("/onset/curve/candidate_re", ccr, "sqrt(g/d)", "Re sigma of the leading candidate (converged or not)");
-  f.write("/onset/curve/converged", cc, "1", "1 when the leading candidate is converged");
-  f.write("/onset/curve/verdict", cv, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
+  write_points(f, "/onset/curve", r.at_c.points);
+  f.write("/onset/curve/k", ky_of(r.at_c.points), "1/d", "wavenumbers evaluated at theta_c, ascending");
   f.attr("/onset", "theta_c", r.theta_c);
   f.attr("/onset", "bracket_lo", r.lo);
   f.attr("/onset", "bracket_hi", r.hi);
@@ -178,24 +186,14 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.write("/onset/branches/centroid_scalar", bcs, "d", "the same for |phi'|^2 (model C) or |p'|^2 (N, I)");
   f.write("/onset/branches/top_fraction_scalar", bts, "1", "the same for the scalar field");
 
-  std::vector<double> ox, oy, og, of, ocre, oc;
-  std::vector<long long> ov, ocr;
-  for (std::size_t i = 0; i < ob.points.size(); ++i) {
-    const auto& pt = ob.points[i];
-    ox.push_back(pt.kx), oy.push_back(pt.ky), oc.push_back(pt.converged);
-    og.push_back(stability::reported_sigma(pt).real());
-    of.push_back(stability::reported_sigma(pt).imag());
-    ocre.push_back(pt.sigma.real());
-    ov.push_back(static_cast<long long>(pt.verdict)), ocr.push_back(static_cast<long long>(ob.criterion[i]));
-  }
+  std::vector<double> ox;
+  std::vector<long long> ocr;
+  for (std::size_t i = 0; i < ob.points.size(); ++i)
+    ox.push_back(ob.points[i].kx), ocr.push_back(static_cast<long long>(ob.criterion[i]));
   f.group("/onset/oblique");
+  write_points(f, "/onset/oblique", ob.points);
   f.write("/onset/oblique/kx", ox, "1/d", "downslope wavenumber");
-  f.write("/onset/oblique/ky", oy, "1/d", "cross-slope wavenumber (0 or k_c)");
-  f.write("/onset/oblique/growth_rate", og, "sqrt(g/d)", "Re sigma of the converged leading eigenvalue at theta_c (NaN: no converged answer)");
-  f.write("/onset/oblique/frequency", of, "sqrt(g/d)", "Im sigma of the same");
-  f.write("/onset/oblique/candidate_re", ocre, "sqrt(g/d)", "Re sigma of the leading candidate (converged or not)");
-  f.write("/onset/oblique/converged", oc, "1", "1 when the leading candidate is converged");
-  f.write("/onset/oblique/verdict", ov, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
+  f.write("/onset/oblique/ky", ky_of(ob.points), "1/d", "cross-slope wavenumber (0 or k_c)");
   f.write("/onset/oblique/criterion", ocr, "1", "frozen-coefficient criterion of the direction: 0 well-posed, 1 ill-posed, 2 unknown");
   f.attr("/onset/oblique", "verdict", ob.frozen_ill_posed ? std::string("ill-posed") : stability::verdict_name(ob.verdict));
   f.attr("/onset/oblique", "stripes_first", static_cast<long long>(!ob.beaten));

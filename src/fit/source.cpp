@@ -18,14 +18,9 @@ Source::Source(const cg::Accumulator& a, double exclude_base, double exclude_top
   if (blocks_.size() < 3)
     throw std::runtime_error(std::string("fewer than 3 complete time blocks") + (window ? " in the time window" : "") +
                              ": average longer or shorten -cg_block_dt");
-  // The mean fields of the blocks used: their raw sums added, then derived (as for the whole run).
-  std::vector<double> sum(a.block_sums()[blocks_[0]].size(), 0.0);
-  long samples = 0;
-  for (int b : blocks_) {
-    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += a.block_sums()[b][i];
-    samples += a.block_samples()[b];
-  }
-  const cg::Fields all = cg::derive(sum, samples, g.cells());
+  // Without a window the mean fields are the whole run's, the partial last block included (as before
+  // windows existed); with one, those of its blocks.
+  const cg::Fields all = window ? fields_of(blocks_) : cg::derive(a.sum(), a.samples(), g.cells());
   cells_ = cells_of(all, g);
   keep_ = select_cells(cells_, all, g, exclude_base, exclude_top);
   for (int b : blocks_) per_block_.push_back(cells_of(cg::derive(a.block_sums()[b], a.block_samples()[b], g.cells()), g));
@@ -58,20 +53,28 @@ void Source::append(const std::vector<Cell>& cs, const std::vector<double>& me, 
 
 void Source::observe(Observations& mu, Observations& phi) const { append(cells_, mu_e_, phi_e_, mu, phi); }
 
+cg::Fields Source::fields_of(const std::vector<int>& blocks) const {
+  std::vector<double> sum(acc_->sum().size(), 0.0);
+  long n = 0;
+  for (int b : blocks) {
+    const std::vector<double>& s = acc_->block_sums()[b];
+    for (std::size_t q = 0; q < sum.size(); ++q) sum[q] += s[q];
+    n += acc_->block_samples()[b];
+  }
+  return cg::derive(sum, n, acc_->grid().cells());
+}
+
 void Source::draw(std::mt19937_64& rng, Observations& mu, Observations& phi) const {
   const std::size_t nb = blocks_.size();
-  std::vector<double> sum(acc_->sum().size(), 0.0);
   std::vector<std::size_t> pick(nb);
-  long n = 0;
-  for (std::size_t& k : pick) {
-    k = std::uniform_int_distribution<std::size_t>(0, nb - 1)(rng);
-    const std::vector<double>& s = acc_->block_sums()[blocks_[k]];
-    for (std::size_t q = 0; q < sum.size(); ++q) sum[q] += s[q];
-    n += acc_->block_samples()[blocks_[k]];
+  std::vector<int> drawn(nb);
+  for (std::size_t i = 0; i < nb; ++i) {
+    pick[i] = std::uniform_int_distribution<std::size_t>(0, nb - 1)(rng);
+    drawn[i] = blocks_[pick[i]];
   }
   std::vector<double> me, pe;
   errors(pick, me, pe);
-  append(cells_of(cg::derive(sum, n, acc_->grid().cells()), acc_->grid()), me, pe, mu, phi);
+  append(cells_of(fields_of(drawn), acc_->grid()), me, pe, mu, phi);
 }
 
 }  // namespace stripes::fit

@@ -29,6 +29,8 @@ class Source {
 
  private:
   void errors(const std::vector<std::size_t>& pick, std::vector<double>& me, std::vector<double>& pe) const;
+  // The mean fields of the accumulator's blocks `blocks` (repeats count): their raw sums added, then derived.
+  cg::Fields fields_of(const std::vector<int>& blocks) const;
   void append(const std::vector<Cell>& cs, const std::vector<double>& me, const std::vector<double>& pe,
               Observations& mu, Observations& phi) const;
   const cg::Accumulator* acc_;
