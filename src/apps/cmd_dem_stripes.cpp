@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 #include "command.hpp"
 #include "stripes/cg/stripes.hpp"
