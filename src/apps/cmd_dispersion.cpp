@@ -17,12 +17,13 @@ using stability::Verdict;
 void print_table(const SweepResult& r) {
   // growth_rate/frequency: the answer, NaN where there is none; candidate: the leading candidate's
   // Re σ, what the verdict was decided on (not a growth rate unless converged).
-  std::printf("%14s %20s %20s %10s %14s %10s %7s  %s\n", "k", "growth_rate", "frequency", "converged", "candidate_re",
-              "|dsigma|", "degree", "verdict");
+  // error: the estimate of |sigma − sigma_exact| the sign certificate uses; sign: the certified sign.
+  std::printf("%14s %20s %20s %10s %10s %5s %14s %7s  %s\n", "k", "growth_rate", "frequency", "error", "converged",
+              "sign", "candidate_re", "degree", "verdict");
   for (const auto& pt : r.points) {
     const auto sg = stability::reported_sigma(pt);
-    std::printf("%14.6e %20.12e %20.12e %10s %14.6e %10.2e %3d/%-3d  %s\n", pt.ky, sg.real(), sg.imag(),
-                pt.converged ? "yes" : "NO", pt.sigma.real(), std::abs(pt.sigma - pt.sigma_check), pt.degree,
+    std::printf("%14.6e %20.12e %20.12e %10.2e %10s %5s %14.6e %3d/%-3d  %s\n", pt.ky, sg.real(), sg.imag(), pt.error,
+                pt.converged ? "yes" : "NO", pt.sign > 0 ? "+" : pt.sign < 0 ? "-" : "?", pt.sigma.real(), pt.degree,
                 pt.check_degree, stability::verdict_name(pt.verdict).c_str());
   }
 }
@@ -48,8 +49,8 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
               const std::vector<stability::Point>& modes) {
   io::H5File f(ctx.output_path, io::H5File::Mode::create);
   io::write_provenance(f, {ctx.command, ctx.case_file});
-  std::vector<double> k, gr, fr, cre, cim, grc, frc, conv;
-  std::vector<long long> verdict, reason, deg, cdeg;
+  std::vector<double> k, gr, fr, cre, cim, grc, frc, conv, err, phys;
+  std::vector<long long> verdict, reason, deg, cdeg, sign;
   for (const auto& pt : r.points) {
     k.push_back(pt.ky);
     const auto sg = stability::reported_sigma(pt);
@@ -60,6 +61,9 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
     grc.push_back(pt.sigma_check.real());
     frc.push_back(pt.sigma_check.imag());
     conv.push_back(pt.converged);
+    err.push_back(pt.error);
+    phys.push_back(pt.physical);
+    sign.push_back(pt.sign);
     verdict.push_back(static_cast<long long>(pt.verdict));
     reason.push_back(static_cast<long long>(pt.reason));
     deg.push_back(pt.degree);
@@ -74,12 +78,23 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
   f.write("/dispersion/candidate_im", cim, "sqrt(g/d)", "Im sigma of the leading candidate");
   f.write("/dispersion/growth_rate_check", grc, "sqrt(g/d)", "Re sigma of the candidate's partner at the check degree");
   f.write("/dispersion/frequency_check", frc, "sqrt(g/d)", "Im sigma of the candidate's partner at the check degree");
-  f.write("/dispersion/converged", conv, "1", "1 when the leading candidate is a converged (physical) eigenvalue");
+  f.write("/dispersion/converged", conv, "1",
+          "1 when the leading candidate is a physical eigenvalue whose digits agree to agree_tol between two non-nested "
+          "resolutions");
+  f.write("/dispersion/physical", phys, "1",
+          "1 when the leading candidate is a physical eigenvalue (isolated, followed over non-nested resolutions): "
+          "growth_rate reports it");
+  f.write("/dispersion/error", err, "sqrt(g/d)",
+          "estimated |sigma - sigma_exact| of the candidate (drift over the non-nested resolutions, spectrum.hpp)");
+  f.write("/dispersion/sign", sign, "1",
+          "certified sign of the verdict: +1 a growing mode with Re sigma > sign_factor x error, -1 everything left of 0 by "
+          "sign_factor x error, 0 not certified");
   f.write("/dispersion/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
   f.write("/dispersion/reason", reason, "1",
           "0 none, 1 not converged, 2 grows with resolution (criterion: well-posed), 3 no base state at a raised degree, "
           "4 numerical failure, 5 unstable continuous spectrum, 6 stable with an unconverged candidate, "
-          "7 frozen-coefficient analysis says ill-posed but the column problem shows no growth");
+          "7 frozen-coefficient analysis says ill-posed but the column problem shows no growth, "
+          "8 unstable but an unresolved eigenvalue lies right of the reported mode");
   f.write("/dispersion/degree", deg, "1", "column degree of the verdict");
   f.write("/dispersion/check_degree", cdeg, "1", "the non-nested degree it was checked against");
   f.attr("/dispersion", "verdict", stability::verdict_name(sm.verdict));
@@ -90,6 +105,8 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
   f.attr("/dispersion", "agree_tol", s.spectral.settings.classify.agree_tol);
   f.attr("/dispersion", "drift_tol", s.spectral.settings.classify.drift_tol);
   f.attr("/dispersion", "rate_scale", s.spectral.settings.classify.rate_scale);
+  f.attr("/dispersion", "sign_factor", s.spectral.settings.sign_factor);
+  f.attr("/dispersion", "margin", s.spectral.settings.classify.margin);
   f.attr("/dispersion", "model", model::kind_name(p.physics.kind));
   write_base(f, p);
   for (std::size_t i = 0; i < modes.size(); ++i) {
@@ -116,7 +133,7 @@ int run(Context& ctx) {
   std::vector<stability::Point> modes;
   if (ctx.rank == 0) {
     std::vector<double> mk = s.modes_k;
-    if (mk.empty() && sm.best >= 0 && r.points[sm.best].converged) mk.push_back(r.points[sm.best].ky);
+    if (mk.empty() && sm.best >= 0 && r.points[sm.best].physical) mk.push_back(r.points[sm.best].ky);
     for (double k : mk) {
       const auto pt = d.at(s.kx, k);
       if (std::isfinite(pt.sigma.real())) modes.push_back(pt);
@@ -127,10 +144,10 @@ int run(Context& ctx) {
   print_base(p);
   std::printf("\nleading eigenvalue sigma = growth_rate + i frequency [sqrt(g/d)], k_x = %g, whole spectrum by dense QZ\n",
               s.kx);
-  std::printf("converged when non-nested degrees agree: |dsigma| <= %.1e max(|sigma|, %.1e) and <= %.1e x the local "
-              "eigenvalue spacing; ladder",
-              s.spectral.settings.classify.agree_tol, s.spectral.settings.classify.rate_scale,
-              s.spectral.settings.classify.drift_tol);
+  std::printf("sign certain when |Re sigma| > %g x error (error: drift over non-nested degrees); digits converged when "
+              "|dsigma| <= %.1e max(|sigma|, %.1e) and <= %.1e x the local eigenvalue spacing; ladder",
+              s.spectral.settings.sign_factor, s.spectral.settings.classify.agree_tol,
+              s.spectral.settings.classify.rate_scale, s.spectral.settings.classify.drift_tol);
   for (int n : s.spectral.degrees) std::printf(" %d", n);
   std::printf("%s\n", s.spectral.settings.auto_refine ? " (auto)" : "");
   if (s.kx == 0.0 && !r.points.empty()) {
@@ -147,11 +164,12 @@ int run(Context& ctx) {
   write_h5(ctx, p, s, r, sm, d, modes);
   if (!ctx.csv_path.empty()) {
     io::Csv csv(ctx.csv_path, {"k", "growth_rate", "frequency", "converged", "degree", "check_degree", "candidate_re",
-                               "candidate_im", "verdict"});
+                               "candidate_im", "error", "sign", "verdict"});
     for (const auto& pt : r.points) {
       const auto sg = stability::reported_sigma(pt);
       csv.row({pt.ky, sg.real(), sg.imag(), pt.converged ? 1.0 : 0.0, static_cast<double>(pt.degree),
-               static_cast<double>(pt.check_degree), pt.sigma.real(), pt.sigma.imag()},
+               static_cast<double>(pt.check_degree), pt.sigma.real(), pt.sigma.imag(), pt.error,
+               static_cast<double>(pt.sign)},
               {stability::verdict_name(pt.verdict)});
     }
     csv.commit();

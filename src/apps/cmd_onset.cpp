@@ -115,6 +115,9 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   write_points(f, "/onset/curve", r.at_c.points);
   f.write("/onset/curve/k", ky_of(r.at_c.points), "1/d", "wavenumbers evaluated at theta_c, ascending");
   f.attr("/onset", "theta_c", r.theta_c);
+  f.attr("/onset", "certified", static_cast<long long>(r.certified));
+  f.attr("/onset", "steady_flow_last", r.steady_last);
+  f.attr("/onset", "steady_flow_end", r.steady_end);
   f.attr("/onset", "bracket_lo", r.lo);
   f.attr("/onset", "bracket_hi", r.hi);
   f.attr("/onset", "theta_tol", op.onset.theta_tol);
@@ -311,8 +314,12 @@ int run(Context& ctx) {
   for (const auto& m : r.history)
     std::printf("%12.6f %20.12e %14.6e %6s  %s\n", m.theta, m.growth, m.k, m.at_edge ? "EDGE" : "", 
                 stability::verdict_name(m.verdict).c_str());
+  if (std::isfinite(r.steady_end))
+    std::printf("steady uniform flow ends between %.6f and %.6f deg: the search is capped there\n", r.steady_last, r.steady_end);
   std::printf("theta_c = %.6f deg\n", r.theta_c);
-  std::printf("bracket: [%.6f, %.6f] deg (width %.2e deg; tolerance %.2e)\n", r.lo, r.hi, r.hi - r.lo, os.theta_tol);
+  std::printf("bracket: [%.6f, %.6f] deg (width %.2e deg; tolerance %.2e): %s\n", r.lo, r.hi, r.hi - r.lo, os.theta_tol,
+              r.certified ? "certified (every k stable at the lower end, a certified growing mode at the upper)"
+                          : "ends certified, NOT narrowed to the tolerance (see the notes)");
   std::printf("verdict at theta_c: %s (max growth rate %.3e at k = %.6g)\n", stability::verdict_name(r.at_c.verdict).c_str(),
               r.at_c.growth, r.at_c.k);
   std::printf("k_c = %.6g 1/d (argmax of Re sigma at theta_c; within %.1e of the max for k in %s%.6g, %.6g%s)%s\n", r.k_c,

@@ -45,11 +45,12 @@ void print_level(const stability::Spectrum& sp, int show) {
   for (const auto& e : sp.eig) ++n[static_cast<int>(e.cls)];
   std::printf("\ndegree %d against %d: %zu finite eigenvalues: %d physical, %d continuum, %d unresolved; %d infinite\n",
               sp.degree, sp.check_degree, sp.eig.size(), n[0], n[1], n[2], sp.infinite);
-  std::printf("%22s %22s %11s %11s  %s\n", "Re sigma", "Im sigma", "drift", "spacing", "class");
+  std::printf("%22s %22s %11s %11s %11s %11s  %s\n", "Re sigma", "Im sigma", "drift", "drift_prev", "spacing", "error",
+              "class");
   for (int i = 0; i < std::min<int>(show, static_cast<int>(sp.eig.size())); ++i) {
     const auto& e = sp.eig[i];
-    std::printf("%22.14e %22.14e %11.3e %11.3e  %s\n", e.sigma.real(), e.sigma.imag(), e.drift, e.spacing,
-                stability::class_name(e.cls).c_str());
+    std::printf("%22.14e %22.14e %11.3e %11.3e %11.3e %11.3e  %s%s\n", e.sigma.real(), e.sigma.imag(), e.drift, e.drift2,
+                e.spacing, e.error, stability::class_name(e.cls).c_str(), e.converged ? " (digits)" : "");
   }
 }
 
@@ -81,8 +82,9 @@ int run(Context& ctx) {
   if (!levels.empty() && levels.back().band.present())
     std::printf("\ncontinuous spectrum (local compaction relaxation, advected): %.6g <= Re sigma <= %.6g\n",
                 levels.back().band.re_min, levels.back().band.re_max);
-  std::printf("\nleading candidate sigma = %.12e %+.12ei at degree %d (%s)\n", pt.sigma.real(), pt.sigma.imag(), pt.degree,
-              pt.converged ? "converged" : "NOT converged");
+  std::printf("\nleading candidate sigma = %.12e %+.12ei at degree %d (%s, error %.2e)\n", pt.sigma.real(), pt.sigma.imag(),
+              pt.degree, pt.converged ? "converged" : pt.physical ? "physical, digits not converged" : "NOT converged",
+              pt.error);
   std::printf("verdict: %s\n", verdict_words(pt).c_str());
 
   io::H5File f(ctx.output_path, io::H5File::Mode::create);

@@ -13,9 +13,9 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
       def_check, io::int_in(4, 400)));
   const auto max_degree = static_cast<int>(o.integer(
       "-max_degree",
-      "largest column degree the automatic refinement may use (default max(n, 80): beyond, the sqrt map's round-off "
-      "makes spurious eigenvalues, docs/numerics.md)",
-      std::max(n, 80), io::int_in(8, 400)));
+      "largest column degree the automatic refinement may use (default max(n, 140): QZ on row-equilibrated operators "
+      "stays accurate there, docs/numerics.md)",
+      std::max(n, 140), io::int_in(8, 400)));
   auto& st = s.settings;
   st.auto_refine = o.flag("-auto", "raise the resolution at unresolved points (up to -" + prefix + "max_degree)", true);
   st.classify.agree_tol = o.real("-agree_tol", "relative agreement of two resolutions for a converged eigenvalue [-]",
@@ -24,8 +24,18 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
                                  1e-2, io::in_open(0.0, 1.0));
   st.classify.band_tol = o.real("-band_tol", "distance to the continuous spectrum, relative to its extent, that labels an unconverged eigenvalue continuum [-]",
                                 0.1, io::in_open(0.0, 1.0));
-  st.stable_margin = o.real("-stable_margin", "an unconverged leading candidate is stable when Re sigma + this x its drift < 0 [-]",
-                            10.0, io::positive());
+  st.sign_factor = o.real("-sign_factor",
+                          "safety factor of the sign certificate: the sign of an eigenvalue is certain when |Re sigma| > this x "
+                          "its error estimate [-]",
+                          10.0, io::positive());
+  st.window = o.real("-window",
+                     "stable needs every non-continuum eigenvalue with Re sigma > -window certified left of 0 "
+                     "[sqrt(g/d)]",
+                     1.0, io::positive());
+  st.classify.margin = o.real("-margin",
+                              "continuum members with Re sigma > -margin must be shown members by their movement over three "
+                              "resolutions [sqrt(g/d)]",
+                              1e-2, io::positive());
   st.classify.rate_scale = o.real("-rate_scale", "absolute floor of the agreement test [sqrt(g/d)]", 1e-3, io::positive());
   if (check == n)
     throw io::InputError("option -" + prefix + "check_degree: value '" + std::to_string(n) +

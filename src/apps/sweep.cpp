@@ -43,14 +43,15 @@ SweepOptions read_sweep(const Context& ctx, const Problem& p) {
 }
 
 namespace {
-constexpr int kPacked = 14;
+constexpr int kPacked = 17;
 
 void pack(const stability::Point& p, double* x) {
   const double v[kPacked] = {p.sigma.real(), p.sigma.imag(), p.sigma_check.real(), p.sigma_check.imag(),
                              p.converged ? 1.0 : 0.0, static_cast<double>(p.verdict), static_cast<double>(p.reason),
                              static_cast<double>(p.degree), static_cast<double>(p.check_degree),
                              static_cast<double>(p.candidates), static_cast<double>(p.continuum), p.band_min,
-                             p.band_max, p.rightmost_first};
+                             p.band_max, p.rightmost_first, p.error, p.physical ? 1.0 : 0.0,
+                             static_cast<double>(p.sign)};
   for (int j = 0; j < kPacked; ++j) x[j] = v[j];
 }
 
@@ -70,6 +71,9 @@ stability::Point unpack(const double* x, double kx, double ky) {
   p.band_min = x[11];
   p.band_max = x[12];
   p.rightmost_first = x[13];
+  p.error = x[14];
+  p.physical = x[15] > 0.5;
+  p.sign = static_cast<int>(x[16]);
   return p;
 }
 }  // namespace

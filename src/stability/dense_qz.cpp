@@ -25,6 +25,21 @@ Eigen::VectorXcd to_physical(const Operators& op, const Eigen::VectorXcd& x) {
 }
 
 namespace {
+// Row equilibration of the pencil: each row of (A, B) divided by its largest entry. The eigenvalues
+// and right eigenvectors are unchanged, but QZ's backward error is normwise, and the rows near the
+// free surface (the sqrt map's metric 1/(2h(1 − ξ)) enters twice, O(n⁴) at the outermost nodes) would
+// otherwise set ‖A‖ and swamp the bulk rows. Measured (jop2006 C, h = 20, 29.78°, k = 1.5, sqrt map):
+// the stripe mode +1.00651e-3 read 1.0064994e-3 / 1.0016e-3 at degrees 134 / 169 without it,
+// 1.0065122e-3 / 1.00660e-3 with it. LAPACK's own balancing (dggevx 'S', 'B') moved eigenvalues of the
+// singular constraint block into the finite range instead.
+template <class M>
+void equilibrate_rows(M& a, M& b) {
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    const double r = std::max(a.row(i).cwiseAbs().maxCoeff(), b.row(i).cwiseAbs().maxCoeff());
+    if (r > 0) a.row(i) /= r, b.row(i) /= r;
+  }
+}
+
 // Finite eigenvalues only: |β| must not be negligible against |α| and the matrix scale.
 bool finite(cplx alpha, double beta_abs, double bnorm) {
   return beta_abs > 1e-12 * bnorm && std::isfinite(std::abs(alpha / beta_abs));
@@ -33,12 +48,13 @@ bool finite(cplx alpha, double beta_abs, double bnorm) {
 
 std::vector<Eigenpair> solve_dense_qz(const Operators& op, bool vectors) {
   const int n = static_cast<int>(op.A.rows());
-  const double bnorm = std::max(1.0, op.B.cwiseAbs().maxCoeff());
   std::vector<Eigenpair> out;
   const char jl = 'N', jr = vectors ? 'V' : 'N';
   int info = 0, one = 1;
   if (op.real) {
     Eigen::MatrixXd a = op.A.real(), b = op.B.real(), vr(n, vectors ? n : 1);
+    equilibrate_rows(a, b);
+    const double bnorm = std::max(1.0, b.cwiseAbs().maxCoeff());
     Eigen::VectorXd ar(n), ai(n), be(n);
     int lwork = -1;
     double wq;
@@ -71,6 +87,8 @@ std::vector<Eigenpair> solve_dense_qz(const Operators& op, bool vectors) {
     }
   } else {
     Eigen::MatrixXcd a = op.A, b = op.B, vr(n, vectors ? n : 1);
+    equilibrate_rows(a, b);
+    const double bnorm = std::max(1.0, b.cwiseAbs().maxCoeff());
     Eigen::VectorXcd al(n), be(n);
     std::vector<double> rwork(8 * n);
     int lwork = -1;

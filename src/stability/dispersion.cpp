@@ -31,7 +31,9 @@ std::string reason_text(Reason r) {
     case Reason::frozen_only:
       return "the frozen-coefficient analysis says ill-posed in this direction, the column problem shows no growth at the degrees tried";
     case Reason::stable_unconverged:
-      return "the leading candidate is not converged, but lies further left of Re sigma = 0 than its drift allows to cross";
+      return "the leading candidate's digits are not converged, but it and everything right of -margin lie further left of Re sigma = 0 than sign_factor x their error allows to cross";
+    case Reason::unexplained_right:
+      return "a certified growing mode, but an unresolved eigenvalue lies right of it: the growth rate is a lower bound";
   }
   return "?";
 }
@@ -52,8 +54,39 @@ Criterion Dispersion::local_criterion(double kx, double ky) const {
 }
 
 cplx reported_sigma(const Point& p) {
-  const bool answer = p.verdict == Verdict::unstable || (p.verdict == Verdict::stable && p.converged);
+  const bool answer = (p.verdict == Verdict::unstable && (p.physical || p.reason == Reason::unstable_continuum)) ||
+                      (p.verdict == Verdict::stable && p.physical);
   return answer ? p.sigma : cplx{NAN, NAN};
+}
+
+Decision decide(const Spectrum& sp, const DispersionSettings& s) {
+  Decision d;
+  const double F = s.sign_factor;
+  const int phys = sp.rightmost_physical(), lead = sp.leading();
+  if (sp.band.present() && sp.band.re_max > 0) {
+    d.verdict = Verdict::unstable, d.reason = Reason::unstable_continuum, d.sign = +1, d.done = true;
+    d.report = phys >= 0 && sp.eig[phys].sigma.real() > sp.band.re_max ? phys : -1;
+    return d;
+  }
+  // Everything that is neither continuum nor infinite must lie left of 0 by F times its error.
+  bool all_left = true;
+  for (const auto& e : sp.eig)
+    if ((e.cls == Class::physical || e.cls == Class::unresolved) && e.sigma.real() > -s.window &&
+        !(e.sigma.real() + F * e.error < 0))
+      all_left = false;
+  const bool digits = phys >= 0 && phys == lead && sp.eig[phys].converged;
+  if (phys >= 0 && sp.eig[phys].sigma.real() > F * sp.eig[phys].error) {
+    d.verdict = Verdict::unstable, d.sign = +1, d.report = phys;
+    d.reason = lead == phys ? Reason::none : Reason::unexplained_right;
+    d.done = digits;
+  } else if (all_left) {
+    d.verdict = Verdict::stable, d.sign = -1, d.report = lead;
+    d.reason = lead < 0 || digits ? Reason::none : Reason::stable_unconverged;
+    d.done = lead < 0 || digits;
+  } else {
+    d.verdict = Verdict::unresolved, d.reason = Reason::not_converged, d.report = lead;
+  }
+  return d;
 }
 
 Summary summarise(const std::vector<Point>& points) {
@@ -75,21 +108,25 @@ Summary summarise(const std::vector<Point>& points) {
 
 Dispersion::Dispersion(const Ladder& ladder, DispersionSettings s) : ladder_(ladder), s_(s) {}
 
-Spectrum Dispersion::classified(int i, double kx, double ky, const Finite& fine, const Finite& other) const {
+Spectrum Dispersion::classified(int i, double kx, double ky, const Finite& fine, const Finite& other,
+                                const Finite* older) const {
   const Level& lv = ladder_.level(i);
-  Spectrum sp = classify(fine, other, continuum_band(*lv.model, lv.q0, kx), s_.classify);
+  Spectrum sp = classify(fine, other, older, continuum_band(*lv.model, lv.q0, kx), s_.classify);
   sp.kx = kx;
   sp.ky = ky;
   sp.degree = lv.degree;
   sp.check_degree = ladder_.degree(i - 1);
+  sp.older_degree = older ? ladder_.degree(i - 2) : 0;
   return sp;
 }
 
 Spectrum Dispersion::spectrum(int i, double kx, double ky) const {
   if (i < 1 || i >= ladder_.levels()) throw std::out_of_range("spectrum: no such ladder level");
   const double f = s_.classify.infinite_factor;
+  Finite older;
+  if (i >= 2) older = eigenvalues(*ladder_.level(i - 2).tangent, kx, ky, f);
   return classified(i, kx, ky, eigenvalues(*ladder_.level(i).tangent, kx, ky, f),
-                    eigenvalues(*ladder_.level(i - 1).tangent, kx, ky, f));
+                    eigenvalues(*ladder_.level(i - 1).tangent, kx, ky, f), i >= 2 ? &older : nullptr);
 }
 
 Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) const {
@@ -106,6 +143,7 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   };
   const Criterion crit = local_criterion(kx, ky);
   Spectrum sp;
+  Decision dec;
   std::vector<double> rightmost;
   for (int i = 1; i < L; ++i) {
     try {
@@ -115,11 +153,11 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
       p.reason = Reason::no_level;
       break;
     }
-    sp = classified(i, kx, ky, eig_at(i), eig_at(i - 1));
+    sp = classified(i, kx, ky, eig_at(i), eig_at(i - 1), i >= 2 ? &eig_at(i - 2) : nullptr);
     if (levels) levels->push_back(sp);
     rightmost.push_back(sp.rightmost_re());
-    const int lead = sp.leading();
-    if (lead < 0 || !s_.auto_refine || sp.eig[lead].cls == Class::physical) break;
+    dec = decide(sp, s_);
+    if (!s_.auto_refine || dec.done) break;
   }
   p.degree = sp.degree;
   p.check_degree = sp.check_degree;
@@ -127,11 +165,14 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   p.continuum = static_cast<int>(std::count_if(sp.eig.begin(), sp.eig.end(), [](const Eigen1& e) { return e.cls == Class::continuum; }));
   if (sp.band.present()) p.band_min = sp.band.re_min, p.band_max = sp.band.re_max;
   p.rightmost_first = rightmost.empty() ? NAN : rightmost.front();
-  const int lead = sp.leading();
+  const int lead = dec.report;
   if (lead >= 0) {
-    p.sigma = sp.eig[lead].sigma;
-    p.sigma_check = sp.eig[lead].partner;
-    p.converged = sp.eig[lead].cls == Class::physical;
+    const Eigen1& e = sp.eig[lead];
+    p.sigma = e.sigma;
+    p.sigma_check = e.partner;
+    p.error = e.error;
+    p.physical = e.cls == Class::physical;
+    p.converged = p.physical && e.converged;
   }
 
   // Rightmost finite Re σ at ladder level i and wave vector s·(kx, ky).
@@ -152,37 +193,22 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   // Where the local criterion does not say well-posed: the short-wave test of the full problem
   // in this direction (short_wave_growth).
   if (!grows && crit != Criterion::well_posed) grows = short_wave_growth(kx, ky);
-  const bool band_unstable = sp.band.present() && sp.band.re_max > 0;
   if (grows) {
     p.verdict = crit != Criterion::well_posed ? Verdict::ill_posed : Verdict::unresolved;
     p.reason = crit != Criterion::well_posed ? Reason::none : Reason::grows_with_resolution;
-    p.converged = false;
+    p.physical = p.converged = false;
   } else if (crit == Criterion::ill_posed) {
     // The short waves of this direction grow without bound by the frozen analysis, but the column
     // problem did not show it at the degrees tried: no growth rate can be trusted.
     p.verdict = Verdict::unresolved;
     p.reason = Reason::frozen_only;
-    p.converged = false;
-  } else if (band_unstable) {
-    p.verdict = Verdict::unstable;
-    p.reason = Reason::unstable_continuum;
-    if (!(p.converged && p.sigma.real() > sp.band.re_max)) {
-      p.sigma = {sp.band.re_max, 0.0};
-      p.converged = false;
-    }
-  } else if (lead < 0) {
-    p.verdict = Verdict::stable;  // nothing but the continuum (in Re σ <= 0) and infinite eigenvalues
-  } else if (p.converged) {
-    p.verdict = p.sigma.real() > 0 ? Verdict::unstable : Verdict::stable;
-    p.reason = Reason::none;
-  } else if (p.sigma.real() + s_.stable_margin * std::abs(p.sigma - p.sigma_check) < 0) {
-    // Not converged, but its own drift, taken stable_margin times, leaves it in Re σ < 0 (and
-    // everything right of it is continuum in Re σ <= 0): stable, with no growth rate claimed.
-    p.verdict = Verdict::stable;
-    p.reason = Reason::stable_unconverged;
+    p.physical = p.converged = false;
   } else {
-    p.verdict = Verdict::unresolved;
-    if (p.reason == Reason::none) p.reason = Reason::not_converged;
+    p.verdict = dec.verdict;
+    p.sign = dec.sign;
+    if (dec.reason == Reason::unstable_continuum && lead < 0) p.sigma = {sp.band.re_max, 0.0}, p.error = NAN;
+    // A level that could not be built explains an unresolved point; a decided one keeps its reason.
+    if (!(p.reason == Reason::no_level && dec.verdict == Verdict::unresolved)) p.reason = dec.reason;
   }
   return p;
 }

@@ -16,7 +16,7 @@ constexpr double kNone = -std::numeric_limits<double>::infinity();
 // A growth rate is claimed only for a converged physical mode (not for an ill-posed point, whose
 // rightmost eigenvalue reflects the resolution).
 bool usable(const Point& p) {
-  return p.converged && (p.verdict == Verdict::stable || p.verdict == Verdict::unstable) &&
+  return p.physical && (p.verdict == Verdict::stable || p.verdict == Verdict::unstable) &&
          std::isfinite(p.sigma.real());
 }
 double growth_of(const Point& p) { return usable(p) ? p.sigma.real() : kNone; }
@@ -27,7 +27,7 @@ std::string fmt(double v, const char* f = "%.6g") {
   return b;
 }
 
-enum class Side { stable, unstable, ill_posed };
+enum class Side { stable, unstable, ill_posed, undecided };
 
 }  // namespace
 
@@ -122,15 +122,18 @@ FlatRange flat_range(const Dispersion& d, const KMax& m, const OnsetSettings& s)
 Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const OnsetSettings& s) {
   if (!(theta_lo < theta_hi)) throw io::InputError("onset: the angle range [" + fmt(theta_lo) + ", " + fmt(theta_hi) + "] is empty");
   Onset o;
-  std::shared_ptr<const Dispersion> last;
+  std::shared_ptr<const Dispersion> last, last_hi;
   auto eval = [&](double th) -> KMax {  // a copy: history grows
     last = at(th);
+    if (!last_hi) last_hi = last;
     o.history.push_back(max_growth(*last, th, s));
     return o.history.back();
   };
   auto where = [](const KMax& m) {
     return std::isfinite(m.k) ? "max Re sigma " + fmt(m.growth) + " at k = " + fmt(m.k) : std::string("no converged mode");
   };
+  // An angle decides the bracket only with a certified verdict: stable at every k tried, or a
+  // certified growing mode at some k (or ill-posed). An unresolved angle decides nothing.
   auto side = [&](const KMax& m) {
     switch (m.verdict) {
       case Verdict::stable: return Side::stable;
@@ -138,23 +141,44 @@ Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const
       case Verdict::ill_posed: return Side::ill_posed;
       case Verdict::unresolved: break;
     }
-    // No point is unstable (summarise), some are unresolved: the onset is that of a physical
-    // (converged) mode, none grows, so the angle counts as stable and the note says so, naming
-    // the largest unresolved candidate, which may hide growth. With no point decided at all
-    // there is nothing to count.
-    if (m.count[0] == 0)
-      throw io::NoSolution("onset: at theta = " + fmt(m.theta) + " deg every point is unresolved (" +
-                           std::to_string(m.count[3]) + "): the bracket cannot be decided "
-                           "(raise -onset_max_degree or change the k-range)");
-    std::string n = "theta = " + fmt(m.theta) + " deg: " + std::to_string(m.count[3]) +
-                    " unresolved point(s), no converged growing mode: counted stable";
+    return Side::undecided;
+  };
+  auto undecided_words = [&](const KMax& m) {
+    std::string n = "theta = " + fmt(m.theta, "%.6f") + " deg: " + std::to_string(m.count[3]) +
+                    " unresolved point(s), no certified growing mode";
     if (std::isfinite(m.unresolved_growth))
       n += " (largest unresolved candidate Re sigma " + fmt(m.unresolved_growth) + " at k = " + fmt(m.unresolved_k) + ")";
-    o.notes.push_back(n);
-    return Side::stable;
+    return n;
   };
 
+  // The range ends where steady uniform flow (a base state) ends: below that angle, not at it.
   double lo = theta_lo, hi = theta_hi;
+  KMax mhi;
+  try {
+    mhi = eval(hi);
+  } catch (const io::NoSolution& e) {
+    double ok = lo, bad = hi;
+    try {
+      (void)at(lo);
+    } catch (const io::NoSolution&) {
+      throw io::NoSolution("onset: no steady state at either end of [" + fmt(lo) + ", " + fmt(hi) + "] deg: " + e.what());
+    }
+    while (bad - ok > s.theta_tol / 4) {
+      const double mid = (ok + bad) / 2;
+      try {
+        (void)at(mid);
+        ok = mid;
+      } catch (const io::NoSolution&) {
+        bad = mid;
+      }
+    }
+    o.steady_end = bad, o.steady_last = ok;
+    hi = ok;
+    o.notes.push_back("no steady uniform flow above " + fmt(ok, "%.6f") + " deg (none at " + fmt(bad, "%.6f") +
+                      " deg): the search range is capped there");
+    mhi = eval(hi);
+  }
+  const Side shi0 = side(mhi);
   const KMax mlo = eval(lo);
   const Side slo = side(mlo);
   if (slo == Side::unstable)
@@ -163,16 +187,19 @@ Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const
   if (slo == Side::ill_posed)
     throw io::NoSolution("onset: ill-posed already at theta = " + fmt(lo) + " deg (k = " + fmt(mlo.ill_posed_k) +
                          "): the range holds no stable angle");
+  if (slo == Side::undecided)
+    throw io::NoSolution("onset: the stable end cannot be certified: " + undecided_words(mlo) +
+                         " (raise -onset_max_degree, or move -onset_theta_min)");
   double gl = mlo.growth;
-  bool stable_end_unresolved = mlo.verdict == Verdict::unresolved;
-  const KMax mhi = eval(hi);
-  Side shi = side(mhi);
-  if (shi == Side::stable)
+  if (shi0 == Side::stable)
     throw io::NoSolution("onset: no onset in [" + fmt(lo) + ", " + fmt(hi) + "] deg: stable at both ends (at " +
                          fmt(hi) + " deg " + where(mhi) + ")");
+  if (shi0 == Side::undecided)
+    throw io::NoSolution("onset: the unstable end cannot be certified: " + undecided_words(mhi));
+  Side shi = shi0;
   double gh = mhi.growth, ill_k = mhi.ill_posed_k;
   KMax m_hi = mhi;  // the unstable end, with its dispersion
-  std::shared_ptr<const Dispersion> d_hi = last;
+  std::shared_ptr<const Dispersion> d_hi = last_hi;
 
   // Illinois false position on g(θ) while both ends carry a growth rate of the right sign,
   // bisection on the verdict otherwise. wl, wh: the Illinois weights of a retained end.
@@ -185,9 +212,14 @@ Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const
     t = std::clamp(t, lo + s.theta_tol / 2, hi - s.theta_tol / 2);
     const KMax m = eval(t);
     const Side st = side(m);
+    if (st == Side::undecided) {
+      // Nothing certifies either side of t: the bracket stays as it is, certified at both ends.
+      o.certified = false;
+      o.notes.push_back("the bracket could not be narrowed below " + fmt(hi - lo, "%.2e") + " deg: " + undecided_words(m));
+      break;
+    }
     if (st == Side::stable) {
       lo = t, gl = m.growth, wl = 1;
-      stable_end_unresolved = m.verdict == Verdict::unresolved;
       if (kept == -1) wh /= 2;
       kept = -1;
     } else {
@@ -201,20 +233,10 @@ Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const
   if (shi == Side::ill_posed)
     throw io::NoSolution("onset: ill-posed before unstable: ill-posed from theta = " + fmt(hi, "%.6f") + " deg (k = " +
                          fmt(ill_k) + "), stable at " + fmt(lo, "%.6f") + " deg");
-  const std::string at_lo = fmt(lo, "%.6f");
   std::shared_ptr<const Dispersion> dc;
-  if (stable_end_unresolved) {
-    // An uncertified stable end and a growth rate from another mode: no neutral point to
-    // interpolate; the onset is the first angle with a converged growing mode.
-    o.theta_c = hi, o.at_c = m_hi, dc = d_hi;
-    o.notes.push_back("the bracket's stable end (" + at_lo +
-                      " deg) is unresolved: theta_c is its unstable end, where a converged growing mode first appears, "
-                      "not a certified neutral angle (an unresolved candidate may lead below it)");
-  } else {
-    o.theta_c = gl < 0 && gh > 0 && std::isfinite(gl) ? lo - gl * (hi - lo) / (gh - gl) : (lo + hi) / 2;
-    o.at_c = eval(o.theta_c);
-    dc = last;
-  }
+  o.theta_c = gl < 0 && gh > 0 && std::isfinite(gl) ? lo - gl * (hi - lo) / (gh - gl) : (lo + hi) / 2;
+  o.at_c = eval(o.theta_c);
+  dc = last;
   o.k_c = o.at_c.k;
   const FlatRange fr = flat_range(*dc, o.at_c, s);
   o.k_lo = fr.lo, o.k_hi = fr.hi, o.lo_open = fr.lo_open, o.hi_open = fr.hi_open;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "stripes/rheology/wellposed.hpp"
 #include "stripes/stability/solvers.hpp"
@@ -78,7 +80,54 @@ double Spectrum::rightmost_re() const {
   return i < 0 ? -std::numeric_limits<double>::infinity() : eig[i].sigma.real();
 }
 
-Spectrum classify(const Finite& fine, const Finite& other, const Band& band, const ClassifySettings& s) {
+int Spectrum::rightmost_physical() const {
+  for (std::size_t i = 0; i < eig.size(); ++i)
+    if (eig[i].cls == Class::physical) return static_cast<int>(i);
+  return -1;
+}
+
+double aitken_limit(double a, double b, double c) {
+  const double d1 = b - a, d2 = c - b;
+  if (!(d1 * d2 > 0) || !(std::abs(d2) < std::abs(d1))) return NAN;
+  return c - d2 * d2 / (d2 - d1);
+}
+
+namespace {
+
+// The element of v nearest to x (NaN and +inf when v is empty).
+std::pair<cplx, double> nearest(const std::vector<cplx>& v, cplx x) {
+  std::pair<cplx, double> best{cplx(NAN, NAN), std::numeric_limits<double>::infinity()};
+  for (const cplx c : v)
+    if (std::abs(c - x) < best.second) best = {c, std::abs(c - x)};
+  return best;
+}
+
+// Distance from v[i] to its nearest other element.
+double spacing_of(const std::vector<cplx>& v, std::size_t i) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < v.size(); ++j)
+    if (j != i) d = std::min(d, std::abs(v[j] - v[i]));
+  return d;
+}
+
+// Distance from x to its nearest element of v other than x itself.
+double spacing_at(const std::vector<cplx>& v, cplx x) {
+  double d = std::numeric_limits<double>::infinity();
+  bool skipped = false;
+  for (const cplx c : v) {
+    if (!skipped && c == x) {
+      skipped = true;
+      continue;
+    }
+    d = std::min(d, std::abs(c - x));
+  }
+  return d;
+}
+
+}  // namespace
+
+Spectrum classify(const Finite& fine, const Finite& other, const Finite* older, const Band& band,
+                  const ClassifySettings& s) {
   Spectrum sp;
   sp.band = band;
   sp.check = other.sigma;
@@ -86,49 +135,74 @@ Spectrum classify(const Finite& fine, const Finite& other, const Band& band, con
   std::sort(sp.check.begin(), sp.check.end(), right);
   std::vector<cplx> f = fine.sigma;
   std::sort(f.begin(), f.end(), right);
+  const std::vector<cplx> old = older ? older->sigma : std::vector<cplx>{};
+  const bool three = !old.empty();
   sp.infinite = fine.size - static_cast<int>(f.size());
   double band_scale = s.rate_scale;
   for (const cplx c : band.curve) band_scale = std::max(band_scale, std::abs(c - band.curve.back()));
+  const double inf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < f.size(); ++i) {
     Eigen1 e;
     e.sigma = f[i];
-    e.drift = std::numeric_limits<double>::infinity();
-    for (const cplx c : sp.check)
-      if (std::abs(c - f[i]) < e.drift) {
-        e.drift = std::abs(c - f[i]);
-        e.partner = c;
-      }
-    e.spacing = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < f.size(); ++j)
-      if (j != i) e.spacing = std::min(e.spacing, std::abs(f[j] - f[i]));
+    std::tie(e.partner, e.drift) = nearest(sp.check, f[i]);
+    e.spacing = spacing_of(f, i);
+    double spacing_prev = inf;
+    if (three && std::isfinite(e.drift)) {
+      double d2 = inf;
+      std::tie(e.partner2, d2) = nearest(old, e.partner);
+      e.drift2 = d2;
+      spacing_prev = spacing_at(sp.check, e.partner);
+    }
+    const double to_band = band.present() ? band.distance(f[i]) : inf;
     const bool agrees = e.drift <= s.agree_tol * std::max(std::abs(f[i]), s.rate_scale);
     const bool isolated = e.drift <= s.drift_tol * e.spacing;
-    if (agrees && isolated)
+    // The same eigenvalue at three resolutions: each step small against the spacing there. (Not
+    // required to contract: at the round-off floor the steps stop shrinking; the error below is
+    // then the larger step.)
+    const bool converging = three && isolated && e.drift2 <= s.drift_tol * spacing_prev;
+    if (agrees && isolated) {
       e.cls = Class::physical;
-    // Never right of the band's own maximum here (the band edge: second pass below).
-    else if (band.present() && f[i].real() <= band.re_max && band.distance(f[i]) <= s.band_tol * band_scale)
-      e.cls = Class::continuum;
-    else
-      e.cls = Class::unresolved;
-    sp.eig.push_back(e);
-  }
-  // The discretised band edge at the free surface (λ → 0) puts one unconverged eigenvalue slightly
-  // right of the band's maximum, at about the distance of the first continuum eigenvalue left of
-  // it, shrinking like n⁻² (measured, C, Φ = 0.65 − 0.3 I, 27°, k = 8: +6.1e-3, 4.4e-3, 3.2e-3, 2.1e-3,
-  // 1.5e-3, 9.6e-4, 6.4e-4 at degrees 32 … 120, mirroring −7.6e-3 … −5.5e-4). It is continuum when
-  // within twice that gap of the band (in the complex plane: it is real at k_x = 0, as the band is;
-  // a growing oscillatory mode beside the edge is not it) and moving towards the band as the degree
-  // grows; the gap shrinks with the degree, so an eigenvalue of fixed positive growth is never absorbed.
-  if (band.present()) {
-    double edge = -std::numeric_limits<double>::infinity();
-    for (const auto& e : sp.eig)
-      if (e.cls == Class::continuum) edge = std::max(edge, e.sigma.real());
-    const double gap = band.re_max - edge;
-    if (std::isfinite(gap) && gap > 0)
-      for (auto& e : sp.eig)
-        if (e.cls == Class::unresolved && e.sigma.real() > band.re_max && e.sigma.real() <= band.re_max + 2 * gap &&
-            e.partner.real() > e.sigma.real() && band.distance(e.sigma) <= 2 * gap)
+      e.converged = true;
+      e.error = e.drift;
+      sp.eig.push_back(e);
+      continue;
+    }
+    if (converging && e.drift <= s.drift_tol * to_band &&
+        e.drift2 <= s.drift_tol * (band.present() ? band.distance(e.partner) : inf)) {
+      e.cls = Class::physical;
+      const double r = e.drift / e.drift2;
+      e.error = r < 1 ? e.drift * std::max(1.0, r / (1.0 - r)) : e.drift;
+      sp.eig.push_back(e);
+      continue;
+    }
+    e.error = three ? std::max(e.drift, e.drift2) : e.drift;
+    e.cls = Class::unresolved;
+    if (band.present() && !converging) {
+      const double re = f[i].real();
+      if (re <= band.re_max && to_band <= s.band_tol * band_scale) {
+        // On the band. Far from Re σ = 0 a member can hide nothing; near it, a member moves along the
+        // band, while an under-resolved mode heading right of the band's end would be a monotone,
+        // contracting sequence whose limit lies beyond it.
+        if (re < -s.margin) {
           e.cls = Class::continuum;
+        } else if (three) {
+          const double a = e.partner2.real(), b = e.partner.real(), c = re;
+          const double lim = aitken_limit(a, b, c);
+          const bool heads_out = c > b && std::isfinite(lim) && (c - b) <= 0.5 * (b - a) &&
+                                 lim > band.re_max + 0.5 * (band.re_max - c);
+          if (!heads_out) e.cls = Class::continuum;
+        }
+      } else if (re > band.re_max && three) {
+        // Right of the band's maximum: the discretised band edge (the free surface end, λ → 0) puts
+        // an eigenvalue there that approaches the band like n^-2 … n^-3 (measured, C, Φ = 0.65 − 0.3 I,
+        // 29.78°, k = 1.5: +6.3e-4, 3.4e-4, 1.7e-4, 8.1e-5, 3.9e-5 at degrees 52 … 134); a mode that is
+        // still converging approaches a limit at a finite distance from it.
+        const double da = band.distance(e.partner2), db = band.distance(e.partner), dc = to_band;
+        const double lim = aitken_limit(da, db, dc);
+        if (da > db && db > dc && std::isfinite(lim) && lim <= 0.5 * dc) e.cls = Class::continuum;
+      }
+    }
+    sp.eig.push_back(e);
   }
   return sp;
 }

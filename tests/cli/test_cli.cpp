@@ -229,7 +229,7 @@ TEST(Cli, NestedCheckDegreeIsRefused) {
 
 // The dense glass beads of issue 11 (Φ = 0.65 − 0.3 I, μ_b = 0, h = 20) on a small ladder.
 const std::string dense_c = jop + " -rheology_phi_max 0.65 -rheology_phi_slope 0.3 -rheology_mu_b 0 -flow_depth 20"
-                                  " -onset_check_degree 25 -onset_max_degree 41 -onset_k_max 2";
+                                  " -onset_check_degree 25 -onset_max_degree 52 -onset_k_max 2";
 
 TEST(Cli, OnsetRefusesARangeWithoutOnset) {
   // Stable at 27° and 28°: no physical answer in the range, exit 3, one line, no file.

@@ -16,8 +16,10 @@ namespace {
 
 using stability::Verdict;
 
-// The small ladder keeps each angle cheap; the search and the check below use the same one.
-const std::vector<int> kDegrees{25, 32, 41};
+// The small ladder keeps each angle cheap; the search and the check below use the same one. (At
+// 25/32/41 the point 29°, k = 2 is not certified: three resolutions with the top at 41 leave its
+// candidate −0.807 ± 0.03 and the members near 0 unexplained; 52 certifies it stable.)
+const std::vector<int> kDegrees{25, 32, 41, 52};
 
 stability::DispersionAt dense_c_at() {
   return [](double theta_deg) {

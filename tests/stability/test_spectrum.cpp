@@ -118,19 +118,27 @@ TEST(Spectrum, ResolutionCheckRejectsTheContinuum) {
   EXPECT_GT(std::abs(top25 - top32), 0.2 * std::abs(top32));  // not converged: moves with n
   auto v = test::verdicts(jopC(), {25, 32, 49});
   const auto p = v.d->at(0.0, 0.5);
-  const auto sp = v.d->spectrum(1, 0.0, 0.5);
+  // Two resolutions cannot tell a member within `margin` of 0 from a mode still moving: the
+  // continuum top (−7.5e-4) is unresolved at 32/25 and continuum at 49/32/25.
+  const auto sp1 = v.d->spectrum(1, 0.0, 0.5);
+  ASSERT_FALSE(sp1.eig.empty());
+  EXPECT_NEAR(sp1.eig.front().sigma.real(), top32.real(), 1e-12);
+  EXPECT_EQ(sp1.eig.front().cls, stability::Class::unresolved);
+  const auto sp = v.d->spectrum(2, 0.0, 0.5);
   ASSERT_FALSE(sp.eig.empty());
-  EXPECT_EQ(sp.eig.front().cls, stability::Class::continuum);  // the continuum top, at -7.5e-4
-  EXPECT_NEAR(sp.eig.front().sigma.real(), top32.real(), 1e-12);
+  EXPECT_EQ(sp.eig.front().cls, stability::Class::continuum);  // the continuum top at degree 49
+  EXPECT_GT(sp.eig.front().sigma.real(), top32.real());        // nearer 0 than at 32
   EXPECT_GT(std::abs(p.sigma - top32), 1e-3);  // the reported candidate is not the continuum top
   EXPECT_LT(p.sigma.real(), p.band_min);      // it lies left of the whole continuous spectrum
   EXPECT_EQ(p.verdict, stability::Verdict::stable);
-  // At long waves the leading mode of model C is a resolved, oscillatory one.
+  // At long waves the reported mode of model C is an isolated oscillatory one, tracked over the
+  // three degrees with an error estimate small against its distance from the band (Im σ).
   const auto q = v.d->at(0.0, 0.05);
-  EXPECT_TRUE(q.converged);
+  EXPECT_TRUE(q.physical);
   EXPECT_EQ(q.verdict, stability::Verdict::stable);
-  EXPECT_GT(q.sigma.imag(), 0.1);
-  EXPECT_LT(std::abs(q.sigma - q.sigma_check), 1e-6 * std::abs(q.sigma));
+  EXPECT_GT(q.sigma.imag(), 0.01);
+  EXPECT_LT(q.error, 1e-2 * q.sigma.imag());
+  EXPECT_LT(q.sigma.real() + 10 * q.error, 0.0);
 }
 
 TEST(Spectrum, UniformThickeningIsTheNeutralMode) {
@@ -218,12 +226,15 @@ TEST(Spectrum, TheBandEdgeRuleAbsorbsOnlyTheEdgesOwnEigenvalue) {
   stability::Band band;
   for (int i = 0; i <= 100; ++i) band.curve.push_back({-0.5 + 0.005 * i, 0.0});
   band.re_min = -0.5, band.re_max = 0.0;
-  auto spectrum = [&](cplx extra, cplx extra_coarse) {
-    stability::Finite fine, coarse;
-    fine.sigma = {{-7.6e-3, 0}, {-1.6e-2, 0}, {-3.8e-2, 0}, extra};
-    coarse.sigma = {{-1.2e-2, 0}, {-2.0e-2, 0}, {-4.8e-2, 0}, extra_coarse};
-    fine.size = coarse.size = 10;
-    return stability::classify(fine, coarse, band, stability::ClassifySettings{});
+  // Three resolutions (the edge's measured sequence +6.1e-3, 4.4e-3, 3.2e-3 at degrees 32, 41, 52,
+  // mirroring −7.6e-3, … left of the band), as the movement rule needs.
+  auto spectrum = [&](cplx extra, cplx extra_coarse, cplx extra_older) {
+    stability::Finite fine, coarse, older;
+    fine.sigma = {{-5.5e-3, 0}, {-1.2e-2, 0}, {-3.0e-2, 0}, extra};
+    coarse.sigma = {{-7.6e-3, 0}, {-1.6e-2, 0}, {-3.8e-2, 0}, extra_coarse};
+    older.sigma = {{-1.2e-2, 0}, {-2.0e-2, 0}, {-4.8e-2, 0}, extra_older};
+    fine.size = coarse.size = older.size = 10;
+    return stability::classify(fine, coarse, &older, band, stability::ClassifySettings{});
   };
   auto class_of = [](const stability::Spectrum& sp, cplx z) {
     for (const auto& e : sp.eig)
@@ -231,11 +242,22 @@ TEST(Spectrum, TheBandEdgeRuleAbsorbsOnlyTheEdgesOwnEigenvalue) {
     ADD_FAILURE() << "eigenvalue not found";
     return stability::Class::unresolved;
   };
-  const cplx edge{6.1e-3, 0.0}, oscillatory{6.1e-3, 0.03};
-  EXPECT_EQ(class_of(spectrum(edge, {7.7e-3, 0.0}), edge), stability::Class::continuum);
-  const auto sp = spectrum(oscillatory, {7.7e-3, 0.03});
+  const cplx edge{3.2e-3, 0.0}, oscillatory{3.2e-3, 0.03};
+  EXPECT_EQ(class_of(spectrum(edge, {4.4e-3, 0.0}, {6.1e-3, 0.0}), edge), stability::Class::continuum);
+  // Two resolutions alone never absorb it.
+  {
+    stability::Finite fine, coarse;
+    fine.sigma = {{-5.5e-3, 0}, {-1.2e-2, 0}, edge};
+    coarse.sigma = {{-7.6e-3, 0}, {-1.6e-2, 0}, {4.4e-3, 0.0}};
+    fine.size = coarse.size = 10;
+    EXPECT_EQ(class_of(stability::classify(fine, coarse, band, stability::ClassifySettings{}), edge),
+              stability::Class::unresolved);
+  }
+  const auto sp = spectrum(oscillatory, {4.4e-3, 0.03}, {6.1e-3, 0.03});
   EXPECT_EQ(class_of(sp, oscillatory), stability::Class::unresolved);
   EXPECT_EQ(sp.eig[sp.leading()].sigma, oscillatory);
-  // A real eigenvalue moving away from the band (growing with the degree) is not absorbed either.
-  EXPECT_EQ(class_of(spectrum(edge, {4.0e-3, 0.0}), edge), stability::Class::unresolved);
+  // A real eigenvalue moving away from the band (growing with the degree) is not absorbed either,
+  // nor one approaching a limit at a finite distance (steps −1.2e-3, −3e-4: Aitken limit 3.1e-3).
+  EXPECT_EQ(class_of(spectrum(edge, {2.0e-3, 0.0}, {1.0e-3, 0.0}), edge), stability::Class::unresolved);
+  EXPECT_EQ(class_of(spectrum(edge, {3.5e-3, 0.0}, {4.7e-3, 0.0}), edge), stability::Class::unresolved);
 }

@@ -98,13 +98,16 @@ TEST(Verdicts, BulkFrictionCaseReportsTheRightmostRealMode) {
 
 TEST(Verdicts, TheContinuumIsLabelledAndNeverLeadingAtHighDegree) {
   // Finding 3: at degrees 48 and 64 members of the discretised continuum (−0.03281, −0.03279 at
-  // k = 0.05) were promoted to the leading mode. Now, against non-nested check degrees, every
-  // real eigenvalue inside the band is continuum and the leading mode is the oscillatory one.
+  // k = 0.05) were promoted to the leading mode. Now, over three non-nested degrees, every real
+  // eigenvalue inside the band is continuum, and the reported mode is the rightmost isolated one:
+  // −0.05175 + 0.0122i, which converges (−0.0517545, −0.0517486, −0.0517456, −0.0517466 at degrees
+  // 41, 67, 107, 134) at a distance 0.0122 from the band — the window in Im σ used to call it
+  // continuum and report the oscillatory mode at Im σ > 2 behind it.
   const auto ph = test::glass_beads(model::Kind::compressible, 25.0, 10.0);
-  std::vector<cplx> leading;
-  for (const std::vector<int>& degrees : {std::vector<int>{37, 48}, std::vector<int>{49, 64}}) {
+  std::vector<stability::Point> leading;
+  for (const std::vector<int>& degrees : {std::vector<int>{37, 48, 61}, std::vector<int>{49, 64, 81}}) {
     auto v = test::verdicts(ph, degrees);
-    const auto sp = v.d->spectrum(1, 0.0, 0.05);
+    const auto sp = v.d->spectrum(2, 0.0, 0.05);
     int continuum = 0, physical_in_band = 0;
     for (const auto& e : sp.eig) {
       const bool in_band = e.sigma.imag() == 0 && e.sigma.real() > sp.band.re_min && e.sigma.real() < 0;
@@ -115,18 +118,23 @@ TEST(Verdicts, TheContinuumIsLabelledAndNeverLeadingAtHighDegree) {
       }
       if (in_band && e.cls == Class::physical) ++physical_in_band;
     }
-    std::printf("degree %d/%d: %d continuum, %d physical inside the band\n", sp.degree, sp.check_degree, continuum,
-                physical_in_band);
+    std::printf("degree %d/%d/%d: %d continuum, %d physical inside the band\n", sp.degree, sp.check_degree,
+                sp.older_degree, continuum, physical_in_band);
     EXPECT_GT(continuum, 40);
     EXPECT_EQ(physical_in_band, 0);
     const auto p = v.d->at(0.0, 0.05);
-    EXPECT_TRUE(p.converged);
+    std::printf("  reported %.10f %+.10fi, error %.2e, %s\n", p.sigma.real(), p.sigma.imag(), p.error,
+                stability::verdict_name(p.verdict).c_str());
+    EXPECT_TRUE(p.physical);
     EXPECT_EQ(p.verdict, Verdict::stable);
-    EXPECT_GT(p.sigma.imag(), 2.0);  // the oscillatory long-wave mode, not −0.0328
-    leading.push_back(p.sigma);
+    EXPECT_EQ(p.sign, -1);
+    EXPECT_GT(std::abs(p.sigma.real() + 0.0328), 1e-3);  // not the continuum member
+    EXPECT_NEAR(p.sigma.imag(), 0.0122, 5e-4);
+    EXPECT_LT(p.error, 1e-4);
+    leading.push_back(p);
   }
-  // The same mode from both ladders (48 and 64 share no check degree).
-  EXPECT_LT(std::abs(leading[0] - leading[1]), 1e-6 * std::abs(leading[1]));
+  // The same mode from both ladders (no degree in common), within the larger error estimate.
+  EXPECT_LT(std::abs(leading[0].sigma - leading[1].sigma), 3 * std::max(leading[0].error, leading[1].error));
 }
 
 TEST(Verdicts, IllPosedIsReportedIllPosed) {
@@ -248,10 +256,10 @@ TEST(Verdicts, OnlyAConvergedAnswerIsReportedAsAGrowthRate) {
   // What tables, CSV and HDF5 call growth_rate: the converged eigenvalue of a stable/unstable
   // point, or the unstable continuum's edge; never the candidate of an unresolved, ill-posed or
   // margin-rule-stable point (the candidate is written under its own name).
-  auto point = [](Verdict v, bool converged, stability::Reason r = stability::Reason::none) {
+  auto point = [](Verdict v, bool physical, stability::Reason r = stability::Reason::none) {
     stability::Point p;
     p.sigma = {0.0123, 0.5};
-    p.verdict = v, p.converged = converged, p.reason = r;
+    p.verdict = v, p.physical = p.converged = physical, p.reason = r;
     return p;
   };
   using stability::Reason;

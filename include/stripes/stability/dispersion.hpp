@@ -2,19 +2,25 @@
 // The leading mode and the verdict at one wave vector, from the whole finite spectrum.
 //
 // The spectrum is computed by dense QZ (every finite eigenvalue: the certificate that nothing lies
-// to the right of the leading mode) at two non-nested resolutions and classified (spectrum.hpp).
-// The leading candidate is the rightmost eigenvalue that is neither continuum nor infinite, full
-// stop: no rule may substitute a deeper mode. If it is not converged, the resolution is raised
-// along the ladder (auto) and, if it never converges, the point is `unresolved` and reports the
-// candidate as such.
+// to the right of the leading mode) at non-nested resolutions up a ladder and classified against the
+// two coarser ones (spectrum.hpp). The reported mode is the rightmost physical eigenvalue; the
+// leading candidate is the rightmost eigenvalue that is neither continuum nor infinite.
 //
-// Verdicts: stable (leading physical mode and the continuum in Re σ <= 0; or an unconverged
-// candidate whose drift between the two finest resolutions, times stable_margin, cannot bring it
-// to Re σ = 0 — then no growth rate is claimed), unstable (leading
-// physical mode with Re σ > 0, or a continuum reaching Re σ > 0), ill-posed (the rightmost
-// eigenvalue is positive and grows with the resolution and with |k|, and the frozen-coefficient
-// short-wave analysis of the base state says ill-posed in that direction), unresolved (with a
-// reason).
+// The verdict asks one question: is the sign certain? Each eigenvalue carries an error estimate
+// (its drift over the non-nested resolutions, enlarged where the sequence contracts slowly); with
+// the safety factor F (sign_factor):
+//   unstable   a physical eigenvalue with Re σ > F·error (or a continuum reaching Re σ > 0);
+//   stable     every physical and every unresolved eigenvalue with Re σ > −window has
+//              Re σ + F·error < 0, and every
+//              continuum member near Re σ = 0 or right of the band has been shown one by its
+//              movement over three resolutions (spectrum.hpp);
+//   ill-posed  the rightmost eigenvalue is positive and grows with the resolution and with |k|, and
+//              the frozen-coefficient short-wave analysis of the base state says ill-posed in that
+//              direction;
+//   unresolved otherwise, with a reason.
+// The ladder is climbed (auto) until the sign is certain and the leading candidate is the reported
+// mode with its digits converged (agree_tol), or to its top. A point with a certain sign is never
+// `unresolved`; the digits of the growth rate are judged separately (`converged`, `error`).
 #include <string>
 #include <tuple>
 #include <vector>
@@ -37,6 +43,7 @@ enum class Reason {
   unstable_continuum = 5,     // the continuous spectrum reaches Re σ > 0
   stable_unconverged = 6,     // stable although the candidate is not converged (stable_margin)
   frozen_only = 7,            // the frozen analysis says ill-posed; the column problem shows no growth
+  unexplained_right = 8,      // unstable, but an unresolved eigenvalue lies right of the reported mode
 };
 std::string reason_text(Reason r);
 
@@ -50,15 +57,22 @@ struct DispersionSettings {
   bool auto_refine = true;                     // climb the ladder at unresolved points
   double criterion_tol = 1e-8;  // of the normalised frozen-coefficient rate
   double growth_factor = 1.5;  // rightmost Re σ must grow by this factor over the ladder for ill-posed
-  // An unconverged leading candidate still certifies `stable` when Re σ + stable_margin |drift| < 0.
-  double stable_margin = 10;
+  // The sign of an eigenvalue is certain when |Re σ| > sign_factor × its error estimate.
+  double sign_factor = 10;
+  // [sqrt(g/d)]: `stable` needs every physical and unresolved eigenvalue with Re σ > −window left
+  // of 0 by sign_factor × its error; further left lies the discretisation's own tail (measured,
+  // jop2006 C, 30°, k = 0.12, degree 67: Re σ ≈ −50 … −80 drifting by 0.03–6 between degrees).
+  double window = 1.0;
 };
 
 struct Point {
   double kx = 0, ky = 0;
   cplx sigma{NAN, NAN};     // leading candidate (NaN when the spectrum has none)
   cplx sigma_check{NAN, NAN};
-  bool converged = false;   // the candidate is a physical (converged) eigenvalue
+  double error = NAN;       // estimated |sigma − sigma_exact| (spectrum.hpp)
+  bool physical = false;    // the candidate is a physical eigenvalue (isolated, tracked over resolutions)
+  bool converged = false;   // ... and its digits agree to agree_tol
+  int sign = 0;             // certified sign of the verdict: +1 unstable, −1 stable, 0 none
   Verdict verdict = Verdict::unresolved;
   Reason reason = Reason::none;
   int degree = 0, check_degree = 0;  // the pair the verdict comes from
@@ -79,10 +93,22 @@ struct Summary {
 };
 Summary summarise(const std::vector<Point>& points);
 
-// The σ a result reports as p's growth rate and frequency (tables, CSV, HDF5): the converged
-// eigenvalue where the verdict is stable or unstable, or the unstable continuum's edge; NaN
-// wherever the verdict rests on no converged number (ill-posed: the rightmost eigenvalue only
-// reflects the resolution; unresolved; stable by the margin rule with an unconverged candidate).
+// The verdict a classified spectrum supports by itself (no ill-posedness evidence): unstable, stable
+// or unresolved, the eigenvalue reported, and whether the ladder may stop there.
+struct Decision {
+  Verdict verdict = Verdict::unresolved;
+  Reason reason = Reason::not_converged;
+  int report = -1;  // index into sp.eig (-1: none)
+  int sign = 0;
+  bool done = false;
+};
+Decision decide(const Spectrum& sp, const DispersionSettings& s);
+
+// The σ a result reports as p's growth rate and frequency (tables, CSV, HDF5): the physical
+// eigenvalue where the verdict is stable or unstable (its accuracy is p.error; p.converged says
+// whether it meets agree_tol), or the unstable continuum's edge; NaN wherever the verdict rests on
+// no physical eigenvalue (ill-posed: the rightmost eigenvalue only reflects the resolution;
+// unresolved; stable with an unresolved candidate certified left of 0 by its own drift).
 // The candidate itself (p.sigma) is reported beside it, under its own name, never as a growth rate.
 cplx reported_sigma(const Point& p);
 
@@ -105,8 +131,9 @@ class Dispersion {
 
  private:
   Point analyse(double kx, double ky, std::vector<Spectrum>* levels) const;
-  // Level i's spectrum `fine` classified against level i − 1's `other`.
-  Spectrum classified(int level, double kx, double ky, const Finite& fine, const Finite& other) const;
+  // Level i's spectrum `fine` classified against level i − 1's `other` and level i − 2's `older`.
+  Spectrum classified(int level, double kx, double ky, const Finite& fine, const Finite& other,
+                      const Finite* older) const;
   // Ill-posedness in the direction of (kx, ky), at |k| = K = max(|k|, 1/d): the rightmost Re σ is
   // positive at the next degree of the ladder, larger than at the main degree by growth_factor,
   // and (unless the frozen analysis says ill-posed) larger still at 4K. A converged finite-k instability does not move with the degree; the

@@ -3,12 +3,13 @@
 // growth rate over k, g(θ) = max_k Re σ(θ, k), crosses zero (docs/onset.md).
 //
 // g(θ) at one angle: a coarse log k-grid, then a golden-section maximisation in log k about the
-// best converged point. θ_c: the range's ends are classified (stable below, not stable above),
-// the bracket is narrowed on the verdict while its upper end is ill-posed, then on g(θ) by the
-// Illinois false-position method to the angle tolerance. An angle is unstable when a converged
-// mode grows at some k. An unresolved angle (no converged growing mode, some point unresolved)
-// never decides the bracket silently: it counts as stable and a note names it and its largest
-// unresolved candidate; with no point decided at all the search stops (io::NoSolution).
+// best physical point. θ_c: the range's upper end is capped where steady uniform flow ends (no base
+// state: found by bisection, noted); both ends must be certified (stable: every k certified stable;
+// unstable: a certified growing mode), the bracket is narrowed on the verdict while its upper end is
+// ill-posed, then on g(θ) by the Illinois false-position method to the angle tolerance. An
+// unresolved angle decides nothing: at an end the search stops (io::NoSolution, naming it); inside
+// the bracket the narrowing stops there, the bracket stays certified at both ends, and the result
+// says it was not narrowed to the tolerance (`certified` false, a note).
 #include <functional>
 #include <memory>
 #include <string>
@@ -57,6 +58,11 @@ struct Onset {
   double k_c = NAN;           // at_c.k
   double k_lo = NAN, k_hi = NAN;  // where Re σ(θ_c, k) >= max − flat_tol
   bool lo_open = false, hi_open = false;  // that edge met an unresolved point or the k-range's end
+  // Both ends carry certified verdicts (every k stable at lo, a certified growing mode at hi) and
+  // the bracket closed to theta_tol; false when an undecided angle stopped the narrowing.
+  bool certified = true;
+  // When the range was capped: the last angle with a base state and the first without.
+  double steady_last = NAN, steady_end = NAN;
   std::vector<KMax> history;  // every angle evaluated, in order
   std::vector<std::string> notes;
 };
