@@ -28,6 +28,10 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
                           "safety factor of the sign certificate: the sign of an eigenvalue is certain when |Re sigma| > this x "
                           "its error estimate [-]",
                           10.0, io::positive());
+  st.climb_for_digits = o.flag("-digits",
+                               "once the sign is certain, climb the ladder on until the growth rate's digits converge "
+                               "(agree_tol); false: stop at the certified sign (the growth rate then carries its error)",
+                               prefix != "onset_");
   st.window = o.real("-window",
                      "stable needs every non-continuum eigenvalue with Re sigma > -window certified left of 0 "
                      "[sqrt(g/d)]",

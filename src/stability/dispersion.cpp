@@ -78,11 +78,11 @@ Decision decide(const Spectrum& sp, const DispersionSettings& s) {
   if (phys >= 0 && sp.eig[phys].sigma.real() > F * sp.eig[phys].error) {
     d.verdict = Verdict::unstable, d.sign = +1, d.report = phys;
     d.reason = lead == phys ? Reason::none : Reason::unexplained_right;
-    d.done = digits;
+    d.done = digits || (!s.climb_for_digits && lead == phys);
   } else if (all_left) {
     d.verdict = Verdict::stable, d.sign = -1, d.report = lead;
     d.reason = lead < 0 || digits ? Reason::none : Reason::stable_unconverged;
-    d.done = lead < 0 || digits;
+    d.done = lead < 0 || digits || !s.climb_for_digits;
   } else {
     d.verdict = Verdict::unresolved, d.reason = Reason::not_converged, d.report = lead;
   }

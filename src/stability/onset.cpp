@@ -31,7 +31,7 @@ enum class Side { stable, unstable, ill_posed, undecided };
 
 }  // namespace
 
-KMax max_growth(const Dispersion& d, double theta, const OnsetSettings& s) {
+KMax max_growth(const PointSource& d, double theta, const OnsetSettings& s) {
   KMax m;
   m.theta = theta;
   auto eval = [&](double lk) {
@@ -90,7 +90,7 @@ KMax max_growth(const Dispersion& d, double theta, const OnsetSettings& s) {
   return m;
 }
 
-FlatRange flat_range(const Dispersion& d, const KMax& m, const OnsetSettings& s) {
+FlatRange flat_range(const PointSource& d, const KMax& m, const OnsetSettings& s) {
   FlatRange r;
   if (!std::isfinite(m.k)) return r;
   const double thr = m.growth - s.flat_tol;
@@ -119,10 +119,10 @@ FlatRange flat_range(const Dispersion& d, const KMax& m, const OnsetSettings& s)
   return r;
 }
 
-Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const OnsetSettings& s) {
+Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const OnsetSettings& s) {
   if (!(theta_lo < theta_hi)) throw io::InputError("onset: the angle range [" + fmt(theta_lo) + ", " + fmt(theta_hi) + "] is empty");
   Onset o;
-  std::shared_ptr<const Dispersion> last, last_hi;
+  std::shared_ptr<const PointSource> last, last_hi;
   auto eval = [&](double th) -> KMax {  // a copy: history grows
     last = at(th);
     if (!last_hi) last_hi = last;
@@ -199,7 +199,7 @@ Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const
   Side shi = shi0;
   double gh = mhi.growth, ill_k = mhi.ill_posed_k;
   KMax m_hi = mhi;  // the unstable end, with its dispersion
-  std::shared_ptr<const Dispersion> d_hi = last_hi;
+  std::shared_ptr<const PointSource> d_hi = last_hi;
 
   // Illinois false position on g(θ) while both ends carry a growth rate of the right sign,
   // bisection on the verdict otherwise. wl, wh: the Illinois weights of a retained end.
@@ -210,13 +210,31 @@ Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const
     double t = secant ? hi - wh * gh * (hi - lo) / (wh * gh - wl * gl) : (lo + hi) / 2;
     // A step of at least tol/2 from either end: the bracket then closes to tol next time.
     t = std::clamp(t, lo + s.theta_tol / 2, hi - s.theta_tol / 2);
-    const KMax m = eval(t);
-    const Side st = side(m);
+    KMax m = eval(t);
+    Side st = side(m);
     if (st == Side::undecided) {
-      // Nothing certifies either side of t: the bracket stays as it is, certified at both ends.
-      o.certified = false;
-      o.notes.push_back("the bracket could not be narrowed below " + fmt(hi - lo, "%.2e") + " deg: " + undecided_words(m));
-      break;
+      // t lies where no sign is certain (at the neutral angle itself the growth rate is 0 within its
+      // error): try half a tolerance either side; what certifies narrows the bracket.
+      const double tm = std::max(lo + s.theta_tol / 4, t - s.theta_tol / 2),
+                   tp = std::min(hi - s.theta_tol / 4, t + s.theta_tol / 2);
+      const KMax mm = eval(tm);
+      const Side sm = side(mm);
+      if (sm == Side::stable) lo = tm, gl = mm.growth, wl = 1;
+      const KMax mp = eval(tp);
+      const Side sp = side(mp);
+      if (sp == Side::unstable || sp == Side::ill_posed) {
+        hi = tp, gh = mp.growth, shi = sp, ill_k = mp.ill_posed_k, wh = 1;
+        m_hi = mp, d_hi = last;
+      }
+      if (sm != Side::stable && !(sp == Side::unstable || sp == Side::ill_posed)) {
+        // Nothing certifies either side of t: the bracket stays as it is, certified at both ends.
+        o.certified = false;
+        o.notes.push_back("the bracket could not be narrowed below " + fmt(hi - lo, "%.2e") + " deg: " + undecided_words(m) +
+                          "; likewise at " + fmt(tm, "%.6f") + " and " + fmt(tp, "%.6f") + " deg");
+        break;
+      }
+      kept = 0;
+      continue;
     }
     if (st == Side::stable) {
       lo = t, gl = m.growth, wl = 1;
@@ -233,7 +251,7 @@ Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const
   if (shi == Side::ill_posed)
     throw io::NoSolution("onset: ill-posed before unstable: ill-posed from theta = " + fmt(hi, "%.6f") + " deg (k = " +
                          fmt(ill_k) + "), stable at " + fmt(lo, "%.6f") + " deg");
-  std::shared_ptr<const Dispersion> dc;
+  std::shared_ptr<const PointSource> dc;
   o.theta_c = gl < 0 && gh > 0 && std::isfinite(gl) ? lo - gl * (hi - lo) / (gh - gl) : (lo + hi) / 2;
   o.at_c = eval(o.theta_c);
   dc = last;

@@ -266,3 +266,97 @@ TEST(Onset, ReportsBothBranches) {
 
 }  // namespace
 }  // namespace stripes
+
+namespace stripes {
+namespace {
+
+// A synthetic flow with a known neutral angle: g(θ, k) = a (θ − θ0) − b (ln k − ln k0)², its sign
+// certified when |g| > 10 × err (the verdict rule of dispersion.hpp), and no steady flow above
+// θ_end (io::NoSolution, as the base state throws).
+struct Synthetic : stability::PointSource {
+  double theta, theta0, k0, err;
+  Synthetic(double th, double th0, double kk0, double e) : theta(th), theta0(th0), k0(kk0), err(e) {}
+  stability::Point at(double kx, double ky) const override {
+    stability::Point p;
+    p.kx = kx, p.ky = ky;
+    const double l = std::log(ky / k0);
+    p.sigma = {0.05 * (theta - theta0) - 0.01 * l * l, 0.0};
+    p.error = err;
+    p.physical = true;
+    p.converged = err <= 1e-9;
+    p.verdict = p.sigma.real() > 10 * err ? Verdict::unstable
+                : p.sigma.real() < -10 * err ? Verdict::stable
+                                             : Verdict::unresolved;
+    p.sign = p.verdict == Verdict::unstable ? 1 : p.verdict == Verdict::stable ? -1 : 0;
+    if (p.verdict == Verdict::unresolved) p.physical = false, p.reason = stability::Reason::not_converged;
+    return p;
+  }
+};
+
+stability::SourceAt synthetic(double theta0, double k0, double err, double theta_end = 90.0) {
+  return [=](double theta) -> std::shared_ptr<const stability::PointSource> {
+    if (theta > theta_end) throw io::NoSolution("no steady state at " + std::to_string(theta));
+    return std::make_shared<Synthetic>(theta, theta0, k0, err);
+  };
+}
+
+TEST(Onset, FindsAKnownNeutralAngle) {
+  stability::OnsetSettings s;
+  s.k_min = 0.1, s.k_max = 10.0, s.theta_tol = 1e-4;
+  const double theta0 = 29.8123, k0 = 0.9;
+  const auto r = stability::find_onset(synthetic(theta0, k0, 1e-10), 25.0, 31.0, s);
+  for (const auto& m : r.history) std::printf("theta %.8f: g %.3e at k %.5f, %s\n", m.theta, m.growth, m.k, stability::verdict_name(m.verdict).c_str());
+  for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
+  EXPECT_TRUE(r.certified);
+  EXPECT_LE(r.hi - r.lo, s.theta_tol);
+  EXPECT_LE(r.lo, theta0);
+  EXPECT_GE(r.hi, theta0);
+  EXPECT_NEAR(r.theta_c, theta0, 1e-6);  // g is linear in θ: the interpolated root is exact
+  EXPECT_NEAR(std::log(r.k_c / k0), 0.0, 2e-2);
+  EXPECT_TRUE(std::isnan(r.steady_end));
+}
+
+TEST(Onset, CapsTheRangeWhereSteadyFlowEnds) {
+  stability::OnsetSettings s;
+  s.k_min = 0.1, s.k_max = 10.0, s.theta_tol = 1e-3;
+  // No steady flow above 30.3°: the default-style range [25, 32] is capped there, θ_c found below.
+  const auto r = stability::find_onset(synthetic(29.9, 2.0, 1e-10, 30.3), 25.0, 32.0, s);
+  EXPECT_NEAR(r.steady_last, 30.3, s.theta_tol);
+  EXPECT_GT(r.steady_end, 30.3);
+  EXPECT_LT(r.steady_end - r.steady_last, s.theta_tol);
+  EXPECT_NEAR(r.theta_c, 29.9, 1e-6);
+  EXPECT_TRUE(r.certified);
+  // With the crossing above the end of steady flow: no onset where base states exist.
+  try {
+    stability::find_onset(synthetic(31.0, 2.0, 1e-10, 30.3), 25.0, 32.0, s);
+    FAIL() << "expected no onset below 30.3 deg";
+  } catch (const io::NoSolution& e) {
+    EXPECT_NE(std::string(e.what()).find("stable at both ends"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Onset, AnUndecidedAngleStopsTheNarrowingAndSaysSo) {
+  // Sign errors of 2e-4: within 10 × 2e-4 / 0.05 = 0.04° of θ0 no angle is decided. The bracket's
+  // ends stay certified (and contain θ0), the search says it was not narrowed to the tolerance.
+  stability::OnsetSettings s;
+  s.k_min = 0.1, s.k_max = 10.0, s.theta_tol = 1e-3;
+  const double theta0 = 29.8;
+  const auto r = stability::find_onset(synthetic(theta0, 1.0, 2e-4), 25.0, 31.0, s);
+  EXPECT_FALSE(r.certified);
+  EXPECT_LE(r.lo, theta0);
+  EXPECT_GE(r.hi, theta0);
+  EXPECT_GT(r.hi - r.lo, s.theta_tol);
+  bool said = false;
+  for (const auto& n : r.notes) said = said || n.find("could not be narrowed") != std::string::npos;
+  EXPECT_TRUE(said);
+  // An undecided lower end is refused outright.
+  try {
+    stability::find_onset(synthetic(theta0, 1.0, 2e-4), 29.79, 31.0, s);
+    FAIL() << "expected the stable end to be refused";
+  } catch (const io::NoSolution& e) {
+    EXPECT_NE(std::string(e.what()).find("stable end cannot be certified"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace stripes

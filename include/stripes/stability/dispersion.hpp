@@ -63,6 +63,9 @@ struct DispersionSettings {
   // of 0 by sign_factor × its error; further left lies the discretisation's own tail (measured,
   // jop2006 C, 30°, k = 0.12, degree 67: Re σ ≈ −50 … −80 drifting by 0.03–6 between degrees).
   double window = 1.0;
+  // Climb on, once the sign is certain, until the reported mode's digits converge (agree_tol). The
+  // onset search needs signs only (its g(θ) carries the error estimate).
+  bool climb_for_digits = true;
 };
 
 struct Point {
@@ -112,13 +115,22 @@ Decision decide(const Spectrum& sp, const DispersionSettings& s);
 // The candidate itself (p.sigma) is reported beside it, under its own name, never as a growth rate.
 cplx reported_sigma(const Point& p);
 
-class Dispersion {
+// What a search over wavenumbers asks of one flow: the verdict point at a wave vector. The onset
+// search (onset.hpp) depends on this alone, so that it can be tested on a synthetic g(θ, k).
+class PointSource {
+ public:
+  virtual ~PointSource() = default;
+  virtual Point at(double kx, double ky) const = 0;
+};
+
+class Dispersion : public PointSource {
  public:
   Dispersion(const Ladder& ladder, DispersionSettings s);
   // Never throws for a numerical failure at the point: the verdict is then `unresolved`.
+  Point at(double kx, double ky) const override { return at(kx, ky, nullptr); }
   // With `levels`, the classified spectrum of every ladder level the analysis climbed (level 1 up
   // to p.degree's) is returned in it: what `stripes spectrum` prints, without a second QZ.
-  Point at(double kx, double ky, std::vector<Spectrum>* levels = nullptr) const;
+  Point at(double kx, double ky, std::vector<Spectrum>* levels) const;
   // The spectrum at ladder level i (>= 1), classified against level i − 1.
   Spectrum spectrum(int level, double kx, double ky) const;
   // The eigenvector of p's candidate, at p.degree.

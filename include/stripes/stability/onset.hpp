@@ -46,8 +46,11 @@ struct KMax {
 
 // A Dispersion at angle θ (owning its ladder); may throw io::NoSolution (no steady flow).
 using DispersionAt = std::function<std::shared_ptr<const Dispersion>(double theta)>;
+// The verdict points at angle θ (a Dispersion, or a synthetic source in tests); may throw
+// io::NoSolution (no steady flow).
+using SourceAt = std::function<std::shared_ptr<const PointSource>(double theta)>;
 
-KMax max_growth(const Dispersion& d, double theta, const OnsetSettings& s);
+KMax max_growth(const PointSource& d, double theta, const OnsetSettings& s);
 
 struct Onset {
   // The root of g(θ) interpolated in the final bracket; its unstable end when the stable end is
@@ -69,7 +72,7 @@ struct Onset {
 
 // Throws io::NoSolution when the range holds no onset, when it is ill-posed before unstable (the
 // message names the angle), or when an unresolved angle leaves the bracket undecided.
-Onset find_onset(const DispersionAt& at, double theta_lo, double theta_hi, const OnsetSettings& s);
+Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const OnsetSettings& s);
 
 // The k-range about k_c where Re σ(θ, k) >= growth − flat_tol, from the points of `m` and
 // bisection in ln k; an edge is open where an unresolved point or the k-range's end bounds it.
@@ -77,7 +80,7 @@ struct FlatRange {
   double lo = NAN, hi = NAN;
   bool lo_open = false, hi_open = false;
 };
-FlatRange flat_range(const Dispersion& d, const KMax& m, const OnsetSettings& s);
+FlatRange flat_range(const PointSource& d, const KMax& m, const OnsetSettings& s);
 
 // A periodic width W admits only k_n = 2πn/W.
 struct Quantised {
