@@ -55,6 +55,8 @@ def main():
                 assert g["verdict"] == r["verdict"], f"verdict differs at k = {r['k']}: {g['verdict']} vs {r['verdict']}"
                 assert g["converged"] == r["converged"], f"converged flag differs at k = {r['k']}"
                 assert g["degree"] == r["degree"], f"degree of the verdict differs at k = {r['k']}"
+                if "sign" in r:  # the certified sign (+1, -1, 0): the verdict's evidence
+                    assert float(g["sign"]) == float(r["sign"]), f"certified sign differs at k = {r['k']}"
                 tol = 1e-7 if r["converged"] == "1" else 1e-4
                 for key in ("growth_rate", "frequency", "candidate_re", "candidate_im"):
                     a, b = float(g[key]), float(r[key])

@@ -284,3 +284,50 @@ TEST(Verdicts, OnlyAConvergedAnswerIsReportedAsAGrowthRate) {
 
 }  // namespace
 }  // namespace stripes
+
+namespace stripes {
+namespace {
+
+TEST(Verdicts, ReasonsThatComeFromTheLadder) {
+  // frozen_only: model C with μ_b = 0 is ill-posed at k_x != 0 by the frozen-coefficient analysis,
+  // while the column eigenvalues still converge: no growth rate can be trusted.
+  {
+    auto v = test::verdicts(test::dense_c(29.0), {25, 32, 41});
+    const auto p = v.d->at(0.2, 0.001);
+    EXPECT_EQ(v.d->local_criterion(0.2, 0.001), stability::Criterion::ill_posed);
+    EXPECT_EQ(p.verdict, Verdict::unresolved);
+    EXPECT_EQ(p.reason, stability::Reason::frozen_only);
+    EXPECT_TRUE(std::isnan(stability::reported_sigma(p).real()));
+  }
+  // no_level: 29.78°, k = 1.5 is not decided at 32/25 (the stripe mode +1.0e-3 is still moving);
+  // the ladder climbs, and a base state that cannot be built at degree 41 leaves it unresolved.
+  {
+    auto ph = test::dense_c(29.78);
+    const auto br = base::select_branch(ph, "rising");
+    auto make = [ph, br](int degree) {
+      if (degree == 41) throw std::runtime_error("no base state at this degree (test)");
+      auto lv = std::make_unique<stability::Level>();
+      lv->degree = degree;
+      lv->model = std::make_unique<model::ColumnModel>(ph, column::Column(degree, ph.depth, column::Map::sqrt_surface));
+      lv->q0 = base::solve(*lv->model, base::initial_guess(*lv->model, br)).q;
+      lv->tangent = std::make_unique<model::Tangent>(*lv->model, lv->q0);
+      return lv;
+    };
+    stability::Ladder ladder(make, {25, 32, 41, 52});
+    stability::Dispersion d(ladder, stability::DispersionSettings{});
+    const auto p = d.at(0.0, 1.5);
+    EXPECT_EQ(p.verdict, Verdict::unresolved);
+    EXPECT_EQ(p.reason, stability::Reason::no_level);
+    EXPECT_EQ(p.degree, 32);
+    // The full ladder decides it: a certified growing mode.
+    auto full = test::verdicts(test::dense_c(29.78), stability::degree_ladder(32, 25, 140));
+    const auto q = full.d->at(0.0, 1.5);
+    EXPECT_EQ(q.verdict, Verdict::unstable);
+    EXPECT_EQ(q.sign, +1);
+    EXPECT_NEAR(q.sigma.real(), 1.00651e-3, 5e-8);  // the independent solver's value (issue 17)
+    EXPECT_LT(q.error, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace stripes
