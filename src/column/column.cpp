@@ -51,10 +51,34 @@ XiOperators local(const Eigen::VectorXd& xin, const Eigen::VectorXd& xif, int p)
 Map parse_map(const std::string& name) {
   if (name == "linear") return Map::linear;
   if (name == "sqrt") return Map::sqrt_surface;
-  throw std::invalid_argument("column map '" + name + "': expected linear or sqrt");
+  if (name == "layer") return Map::layer;
+  throw std::invalid_argument("column map '" + name + "': expected linear, sqrt or layer");
 }
 
-std::string map_name(Map m) { return m == Map::linear ? "linear" : "sqrt"; }
+std::string map_name(Map m) {
+  switch (m) {
+    case Map::linear: return "linear";
+    case Map::sqrt_surface: return "sqrt";
+    case Map::layer: return "layer";
+  }
+  return "?";
+}
+
+double layer_beta(double layer, double depth) {
+  if (!(depth > 0)) throw std::invalid_argument("column depth must be > 0");
+  if (!(layer > depth / 1024 && layer <= depth / 4))
+    throw std::invalid_argument("column layer map: layer thickness " + std::to_string(layer) +
+                                " d must satisfy depth/1024 = " + std::to_string(depth / 1024) +
+                                " d < layer <= depth/4 = " + std::to_string(depth / 4) + " d (depth/4 is the sqrt map)");
+  // S(1/2) = β/2 + (1 − β)/32 = sqrt(δ/h).
+  return std::min(1.0, (32.0 * std::sqrt(layer / depth) - 1.0) / 15.0);
+}
+
+double layer_for(double k, double depth) {
+  // PROVISIONAL: replaced by the measured rule.
+  (void)k;
+  return depth / 4;
+}
 
 Method parse_method(const std::string& name) {
   if (name == "chebyshev") return Method::chebyshev;
@@ -74,15 +98,62 @@ std::string method_name(Method m) {
 
 int design_order(Method m) { return m == Method::fd2 ? 2 : m == Method::fd4 ? 4 : 0; }
 
-double Column::z_of(double xi) const { return map_ == Map::linear ? h_ * xi : h_ * xi * (2.0 - xi); }
-double Column::xi_of(double z) const {
-  return map_ == Map::linear ? z / h_ : 1.0 - std::sqrt(std::max(0.0, (h_ - z) / h_));
+// Map::layer: h − z = h S(t)², S = βt + (1 − β)t⁵, t = 1 − ξ (a polynomial: z is of degree 10 in ξ).
+double Column::z_of(double xi) const {
+  switch (map_) {
+    case Map::linear: return h_ * xi;
+    case Map::sqrt_surface: return h_ * xi * (2.0 - xi);
+    case Map::layer: {
+      const double t = 1.0 - xi, S = beta_ * t + (1.0 - beta_) * std::pow(t, 5);
+      return h_ * (1.0 - S) * (1.0 + S);
+    }
+  }
+  return 0.0;
 }
-double Column::dz_dxi(double xi) const { return map_ == Map::linear ? h_ : 2.0 * h_ * (1.0 - xi); }
+double Column::xi_of(double z) const {
+  const double s = std::sqrt(std::max(0.0, (h_ - z) / h_));  // = S(t)
+  switch (map_) {
+    case Map::linear: return z / h_;
+    case Map::sqrt_surface: return 1.0 - s;
+    case Map::layer: {
+      // S is increasing on [0, 1] (S' >= β > 0) and convex: Newton from t = 1 approaches monotonically
+      // from above; a bracket guards the iterates.
+      if (s >= 1.0) return 0.0;
+      double t = 1.0, lo = 0.0, hi = 1.0;
+      for (int it = 0; it < 200; ++it) {
+        const double t4 = std::pow(t, 4), S = beta_ * t + (1.0 - beta_) * t4 * t - s;
+        if (S > 0) hi = t; else lo = t;
+        double next = t - S / (beta_ + 5.0 * (1.0 - beta_) * t4);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs(next - t) <= 1e-16 * std::max(t, 1e-300)) return 1.0 - next;
+        t = next;
+      }
+      return 1.0 - t;
+    }
+  }
+  return 0.0;
+}
+double Column::dz_dxi(double xi) const {
+  switch (map_) {
+    case Map::linear: return h_;
+    case Map::sqrt_surface: return 2.0 * h_ * (1.0 - xi);
+    case Map::layer: {  // 2h S S'
+      const double t = 1.0 - xi, t4 = std::pow(t, 4);
+      return 2.0 * h_ * (beta_ * t + (1.0 - beta_) * t4 * t) * (beta_ + 5.0 * (1.0 - beta_) * t4);
+    }
+  }
+  return 0.0;
+}
 
-Column::Column(int degree, double depth, Map map, Method method)
-    : n_(degree), h_(depth), map_(map), method_(method) {
+Column::Column(int degree, double depth, MapSpec spec, Method method)
+    : n_(degree), h_(depth), map_(spec.map), method_(method) {
   const int p = design_order(method);
+  if (map_ == Map::layer) {
+    layer_ = spec.layer;
+    beta_ = layer_beta(spec.layer, depth);
+  } else if (spec.layer != 0.0) {
+    throw std::invalid_argument("column map " + map_name(map_) + " takes no layer thickness (only the layer map does)");
+  }
   if (degree < 2) throw std::invalid_argument("column degree must be >= 2");
   // The widest stencil (a second derivative at the surface) takes p + 2 flux points.
   if (p > 0 && degree < p + 2)
@@ -117,17 +188,22 @@ Column::Column(int degree, double depth, Map map, Method method)
   if (map_ == Map::linear) {
     f2s_dz_ = o.f2s_d / h_;
   } else {
-    // dz/dξ = 2h(1-ξ) vanishes at the surface: df/dz -> -f''(1)/(2h) for f even in s = 1-ξ.
-    f2s_dz_ = -o.f2s_dd / (2.0 * h_);
+    // dz/dξ = 2h S S' vanishes at the surface, where S ≈ β t (β = 1 for the sqrt map): df/dz ->
+    // -f''(1)/(2hβ²) for f even in t = 1-ξ (L'Hôpital: z''(1) = -2hβ²).
+    const double beta = map_ == Map::layer ? beta_ : 1.0;
+    const double z2 = 2.0 * h_ * beta * beta;
+    f2s_dz_ = -o.f2s_dd / z2;
     f2n_dz_.row(n_) = f2s_dz_;
-    n_dz_.row(n_) = -o.n_surface_dd / (2.0 * h_);
+    n_dz_.row(n_) = -o.n_surface_dd / z2;
   }
 
   // Quadrature: ∫_0^h f dz = ∫_0^1 f(ξ) z'(ξ) dξ.
   if (p == 0) {
-    // The integrand is a polynomial of degree n+1.
+    // The integrand is a polynomial of degree n+1 (linear, sqrt maps) or n+9 (layer map, z' of
+    // degree 9): n+2 or n+6 Gauss points are exact.
+    const int extra = map_ == Map::layer ? 4 : 0;
     Eigen::VectorXd gx, gw;
-    gauss_legendre(n_ + 2, 0.0, 1.0, gx, gw);
+    gauss_legendre(n_ + 2 + extra, 0.0, 1.0, gx, gw);
     const Eigen::MatrixXd Lg = interpolation_matrix(xin_, gx);
     wn_ = Eigen::RowVectorXd::Zero(n_ + 1);
     for (int q = 0; q < gx.size(); ++q) wn_ += gw(q) * dz_dxi(gx(q)) * Lg.row(q);

@@ -140,11 +140,22 @@ column::Column read_column(MPI_Comm comm, const Physics& ph) {
                                       {"chebyshev", "fd2", "fd4"}, "chebyshev");
   const PetscInt n = o.integer("-degree", "polynomial degree n, or number of cells for fd2/fd4 (n+1 nodes, n flux points)",
                                24, io::int_in(4, 2000));
-  const std::string map = o.choice("-map", "depth map: linear (z = h xi) or sqrt (h - z = h (1 - xi)^2)",
-                                   {"linear", "sqrt"}, surface_map_default(ph));
+  const std::string map = o.choice("-map", "depth map: linear (z = h xi), sqrt (h - z = h (1 - xi)^2) or layer "
+                                   "(h - z = h S^2, S = beta t + (1 - beta) t^5, t = 1 - xi: the sqrt map stretched "
+                                   "towards the surface, set by -column_layer)",
+                                   {"linear", "sqrt", "layer"}, surface_map_default(ph));
+  const double layer = o.real("-layer", "layer thickness delta of -column_map layer: the upper half of the reference "
+                              "interval (xi > 1/2) lies in h - z < delta; h/1024 < delta <= h/4 (h/4 is the sqrt map); "
+                              "0: unset (required with the layer map, refused with the others) [d]",
+                              0.0, io::non_negative());
   o.end();
+  if (map == "layer" && layer == 0.0)
+    throw io::InputError("option -column_layer: the layer map needs its layer thickness delta (h/1024 < delta <= h/4 = " +
+                         std::to_string(ph.depth / 4) + " d); column::layer_for(k, h) gives the measured rule");
+  if (map != "layer" && layer != 0.0)
+    throw io::InputError("option -column_layer: only the layer map takes a layer thickness (-column_map " + map + ")");
   return build("column", [&] {
-    return column::Column(static_cast<int>(n), ph.depth, column::parse_map(map), column::parse_method(method));
+    return column::Column(static_cast<int>(n), ph.depth, {column::parse_map(map), layer}, column::parse_method(method));
   });
 }
 

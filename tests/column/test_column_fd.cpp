@@ -49,10 +49,10 @@ std::array<double, kOps> errors(const Column& c) {
           std::abs(c.node_weights() * fn - (F(h) - F(0.0)))};
 }
 
-void convergence_table(Method method, Map map) {
+void convergence_table(Method method, stripes::column::MapSpec map) {
   const int p = stripes::column::design_order(method);
   std::printf("\n%s, %s map: max error (observed order)\n%5s", stripes::column::method_name(method).c_str(),
-              stripes::column::map_name(map).c_str(), "n");
+              stripes::column::map_name(map.map).c_str(), "n");
   for (const char* s : names) std::printf(" %17s", s);
   std::printf("\n");
   std::array<double, kOps> prev{};
@@ -135,11 +135,13 @@ TEST(ColumnFd, ExactOnPolynomialsOfTheStencilDegree) {
 TEST(ColumnFd, Fd2ConvergesAtSecondOrder) {
   convergence_table(Method::fd2, Map::linear);
   convergence_table(Method::fd2, Map::sqrt_surface);
+  convergence_table(Method::fd2, {Map::layer, 0.1});  // same metric as the spectral column: α = 2.89
 }
 
 TEST(ColumnFd, Fd4ConvergesAtFourthOrder) {
   convergence_table(Method::fd4, Map::linear);
   convergence_table(Method::fd4, Map::sqrt_surface);
+  convergence_table(Method::fd4, {Map::layer, 0.1});
 }
 
 TEST(ColumnFd, MethodNames) {

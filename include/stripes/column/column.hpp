@@ -11,19 +11,45 @@
 // μ(I) flows near the free surface (viscosity ~ sqrt(h − z)), are polynomials in ξ, and functions
 // smooth in z are even polynomials in s. See docs/numerics.md.
 //
-// Method::fd2 / fd4 keep the same two point sets on a staggered grid, uniform in ξ (graded in z by
-// the map): the n+1 nodes are the cell faces ξ = j/n (base and surface included), the n flux points
-// the cell centres. Every operator is then a local stencil of order 2 or 4 (stencil.hpp) instead of a
-// global polynomial, so that the model assembles the same residual with either.
+// Map::layer is the sqrt map stretched towards the surface: with t = 1 − ξ,
+//   h − z = h S(t)²,  S(t) = β t + (1 − β) t⁵,  0 < β <= 1,
+// an odd polynomial, so z is a polynomial of degree 10 in ξ, sqrt(h − z) = sqrt(h) S is one of degree 5,
+// fields smooth in z are even in t, and Bagnold's (h − z)^{3/2} ∝ S³ is exact from degree 15: the
+// base state's uniform-I start is the discrete solution, as with the sqrt map (β = 1). It is set by
+// the layer thickness δ [d]: the depth of ξ = 1/2 below the surface, so that the upper half of the
+// reference interval (half of the points) lies in 0 ≤ h − z ≤ δ; h/1024 < δ <= h/4 (h/4: the sqrt
+// map). Near the surface h − z ≈ hβ²t², a sqrt map of the layer. See docs/numerics.md "Resolution
+// that follows the surface layer" and layer_for() below.
 #include <Eigen/Dense>
 
 #include <string>
 
 namespace stripes::column {
 
-enum class Map { linear, sqrt_surface };
-Map parse_map(const std::string& name);  // "linear" | "sqrt"; throws std::invalid_argument
+enum class Map { linear, sqrt_surface, layer };
+Map parse_map(const std::string& name);  // "linear" | "sqrt" | "layer"; throws std::invalid_argument
 std::string map_name(Map m);
+
+// A map with its parameter: the layer thickness δ [d] of Map::layer (h/1024 < δ <= h/4, above; must
+// be 0 for the other maps). It converts from and to a Map, so that Column(n, h, Map::sqrt_surface),
+// map_name(c.map()) and c.map() == Map::linear read as before, and Column(n, h', c.map(), ...) copies
+// a column's map with its layer thickness.
+struct MapSpec {
+  Map map;
+  double layer;
+  MapSpec(Map m, double layer_thickness = 0.0) : map(m), layer(layer_thickness) {}  // NOLINT: implicit on purpose
+  operator Map() const { return map; }                                             // NOLINT: implicit on purpose
+};
+
+// β of Map::layer for a layer thickness δ in a column of depth h: sqrt(δ/h) = S(1/2) = β/2 + (1 − β)/32.
+// Throws std::invalid_argument outside h/1024 < δ <= h/4.
+double layer_beta(double layer, double depth);
+
+// The layer thickness δ [d] that resolves the stripe mode of wavenumber k [1/d] in a column of depth
+// h [d] (Map::layer), so that the degree needed for a given accuracy does not grow with k. Returns
+// h/4 (the sqrt map) where no stretch is needed. Measured basis: docs/numerics.md "Resolution that
+// follows the surface layer".
+double layer_for(double k, double depth);
 
 enum class Method { chebyshev, fd2, fd4 };
 Method parse_method(const std::string& name);  // "chebyshev" | "fd2" | "fd4"; throws std::invalid_argument
@@ -32,15 +58,18 @@ int design_order(Method m);  // 2, 4; 0 for the spectral method
 
 class Column {
  public:
-  // degree: the polynomial degree (chebyshev) or the number of cells (fd2, fd4).
-  Column(int degree, double depth, Map map, Method method = Method::chebyshev);
+  // degree: the polynomial degree (chebyshev) or the number of cells (fd2, fd4). map: a Map, or
+  // {Map::layer, δ}. Throws std::invalid_argument for Map::layer without h/1024 < δ <= h/4.
+  Column(int degree, double depth, MapSpec map, Method method = Method::chebyshev);
 
   int degree() const { return n_; }
   Method method() const { return method_; }
   int n_nodes() const { return n_ + 1; }
   int n_flux() const { return n_; }
   double depth() const { return h_; }
-  Map map() const { return map_; }
+  MapSpec map() const { return {map_, layer_}; }  // the map and its layer thickness; converts to Map
+  double layer() const { return layer_; }  // δ of Map::layer [d]; 0 for the other maps
+  double beta() const { return beta_; }    // β of Map::layer (S ≈ βt at the surface); 1 for the others
   int base_node() const { return 0; }
   int surface_node() const { return n_; }
 
@@ -52,7 +81,7 @@ class Column {
   const Eigen::MatrixXd& node_to_flux_dz() const { return n2f_dz_; }
   const Eigen::MatrixXd& flux_to_node() const { return f2n_; }
   // At the surface node of the sqrt map dz/dξ = 0; that row holds the limit −f''(ξ=1)/(2h), exact for
-  // fields even in s (smooth in z).
+  // fields even in s (smooth in z); for Map::layer −f''(ξ=1)/(2hβ²).
   const Eigen::MatrixXd& flux_to_node_dz() const { return f2n_dz_; }
   const Eigen::MatrixXd& node_dz() const { return n_dz_; }
   const Eigen::MatrixXd& flux_dz() const { return f_dz_; }  // d/dz of the flux polynomial, at flux points
@@ -74,6 +103,7 @@ class Column {
   int n_;
   double h_;
   Map map_;
+  double layer_ = 0.0, beta_ = 1.0;
   Method method_;
   Eigen::VectorXd xin_, xif_, zn_, zf_;
   Eigen::MatrixXd n2f_, n2f_dz_, f2n_, f2n_dz_, n_dz_, f_dz_;
