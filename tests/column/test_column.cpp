@@ -73,18 +73,36 @@ TEST(Column, SpectralConvergenceOnSmoothField) {
   EXPECT_LT(prev, 1e-12);
 }
 
-// ---- Map::layer: h - z = h S(t)^2, S = sinh(αt)/sinh α, t = 1 - ξ --------------------------------
+// ---- Map::layer: h - z = h S(t)^2, S = βt + (1 - β)t^5, t = 1 - ξ ----------------------------------
 namespace {
-using stripes::column::MapSpec;
 // Smooth in z, no derivative small at the surface: Re e^{cz + iφ}.
 const std::complex<double> cz(0.6, 0.9), ph(0.0, 0.3);
 double sm(double z) { return std::exp(cz * z + ph).real(); }
 double dsm(double z) { return (cz * std::exp(cz * z + ph)).real(); }
 double Ism(double z) { return (std::exp(cz * z + ph) / cz).real(); }
-// A sqrt(h - z) part times a smooth field: g = sqrt(h - z) e^{z/2}; dg = (-1/(2 sqrt(h-z)) + sqrt(h-z)/2) e^{z/2}.
-double sq(double z) { return std::sqrt(h - z) * std::exp(0.5 * z); }
-double dsq(double z) { return (-0.5 / std::sqrt(h - z) + 0.5 * std::sqrt(h - z)) * std::exp(0.5 * z); }
+// A sqrt(h - z) part times a smooth field, as a function of y = h - z: g = sqrt(y) e^{(h - y)/2} and
+// dg/dz = (-1/(2 sqrt y) + sqrt(y)/2) e^{(h - y)/2}. (Its
+// values are taken from y = h S(t)² computed from the map, not from the rounded z: next to the surface
+// y(z) = h - z would carry a relative error ε h / y.)
+double sq(double y) { return std::sqrt(y) * std::exp(0.5 * (h - y)); }
+double dsq(double y) { return (-0.5 / std::sqrt(y) + 0.5 * std::sqrt(y)) * std::exp(0.5 * (h - y)); }
 double maxabs(const Eigen::VectorXd& v) { return v.cwiseAbs().maxCoeff(); }
+double S_of(double beta, double t) { return beta * t + (1.0 - beta) * std::pow(t, 5); }
+// y = h − z at the nodes or flux points of a chebyshev layer column, from t = 1 − ξ.
+Eigen::VectorXd depth_below(const Column& c, bool nodes) {
+  const Eigen::VectorXd xi =
+      nodes ? stripes::column::chebyshev_lobatto(c.degree()) : stripes::column::chebyshev_gauss(c.degree());
+  Eigen::VectorXd y(xi.size());
+  for (int i = 0; i < xi.size(); ++i) y(i) = h * std::pow(S_of(c.beta(), 1.0 - xi(i)), 2);
+  return y;
+}
+// Round-off of applying an operator D to values f: 2 ε max_i Σ_j |D_ij| |f_j|. The layer map's metric
+// 1/z' reaches n⁴/(hβ²) at the outermost points (n² for the sqrt map's s, n² of the differentiation,
+// 1/β² of the stretch), so its derivative rows carry more round-off than the linear map's; each check
+// below is "truncation allowance + this bound", and the bound is printed.
+double roundoff(const Eigen::MatrixXd& D, const Eigen::VectorXd& f) {
+  return 2.0 * 2.220446049250313e-16 * (D.cwiseAbs() * f.cwiseAbs()).maxCoeff();
+}
 }  // namespace
 
 TEST(ColumnLayer, MapGeometry) {
@@ -92,63 +110,96 @@ TEST(ColumnLayer, MapGeometry) {
   const Column c(24, h, {Map::layer, d});
   EXPECT_EQ(c.map(), Map::layer);
   EXPECT_DOUBLE_EQ(c.layer(), d);
-  // δ = h/(4 cosh²(α/2)), independently of layer_alpha's log1p form.
-  EXPECT_NEAR(h / (4.0 * std::pow(std::cosh(c.alpha() / 2.0), 2)), d, 1e-15);
+  EXPECT_DOUBLE_EQ(c.map().layer, d);
+  EXPECT_NEAR(c.beta(), (32.0 * std::sqrt(d / h) - 1.0) / 15.0, 1e-15);
   EXPECT_DOUBLE_EQ(c.z_nodes()(0), 0.0);
   EXPECT_NEAR(c.z_nodes()(24), h, 1e-15);
   EXPECT_NEAR(c.z_of(0.5), h - d, 1e-14);
-  // Half the nodes (ξ > 1/2) in the layer h − z < δ, the others below it.
+  // Half of the nodes (ξ > 1/2) in the layer h − z < δ, the others below it.
   int in_layer = 0;
   for (int j = 0; j <= 24; ++j) in_layer += h - c.z_nodes()(j) < d;
   EXPECT_EQ(in_layer, 12);
-  for (double xi : {0.0, 0.01, 0.3, 0.5, 0.77, 0.999, 1.0}) {
-    EXPECT_NEAR(c.xi_of(c.z_of(xi)), xi, 1e-12);
-    // S(t) = sinh(αt)/sinh α by its definition.
-    const double S = std::sinh(c.alpha() * (1.0 - xi)) / std::sinh(c.alpha());
+  // (Not closer to the surface than h − z = 1e-7 h: there z itself rounds to h, for the sqrt map too.)
+  for (double xi : {0.0, 1e-9, 0.01, 0.3, 0.5, 0.77, 0.999, 1.0}) {
+    EXPECT_NEAR(c.xi_of(c.z_of(xi)), xi, 1e-12) << xi;
+    const double S = S_of(c.beta(), 1.0 - xi);
     EXPECT_NEAR(h - c.z_of(xi), h * S * S, 1e-14);
     if (xi > 0.0 && xi < 1.0) {
       const double e = 1e-6;
       EXPECT_NEAR(c.dz_dxi(xi), (c.z_of(xi + e) - c.z_of(xi - e)) / (2 * e), 1e-7 * std::max(1.0, c.dz_dxi(xi)));
     }
   }
+  // A copy through map() keeps the layer thickness.
+  const Column copy(16, h, c.map());
+  EXPECT_DOUBLE_EQ(copy.layer(), d);
   EXPECT_EQ(stripes::column::parse_map("layer"), Map::layer);
   EXPECT_EQ(stripes::column::map_name(Map::layer), "layer");
   EXPECT_THROW(stripes::column::parse_map("tanh"), std::invalid_argument);
 }
 
 TEST(ColumnLayer, RefusesBadLayerThickness) {
-  EXPECT_THROW(Column(16, h, Map::layer), std::invalid_argument);              // no δ
-  EXPECT_THROW(Column(16, h, {Map::layer, h / 4}), std::invalid_argument);     // δ = h/4 is the sqrt map
+  EXPECT_THROW(Column(16, h, Map::layer), std::invalid_argument);                    // no δ
+  EXPECT_THROW(Column(16, h, {Map::layer, h / 4 * (1 + 1e-9)}), std::invalid_argument);  // thicker than the sqrt map's
+  EXPECT_THROW(Column(16, h, {Map::layer, h / 1024}), std::invalid_argument);         // β = 0: no surface limit
   EXPECT_THROW(Column(16, h, {Map::layer, -0.1}), std::invalid_argument);
-  EXPECT_THROW(Column(16, h, {Map::sqrt_surface, 0.1}), std::invalid_argument);  // only the layer map takes δ
-  EXPECT_THROW(Column(16, h, {Map::layer, 1e-320}), std::invalid_argument);    // sinh α overflows
+  EXPECT_THROW(Column(16, h, {Map::sqrt_surface, 0.1}), std::invalid_argument);        // only the layer map takes δ
+  EXPECT_NO_THROW(Column(16, h, {Map::layer, h / 1024 * 1.01}));
+}
+
+TEST(ColumnLayer, ExactOnBagnoldAndPolynomials) {
+  // z is of degree 10 and (h − z)^{3/2} = h^{3/2} S³ of degree 15 in ξ: exact from n = 15, with the
+  // sqrt(h − z) in its derivative; the quadrature integrates it exactly.
+  const Column c(16, h, {Map::layer, 0.05});
+  const Eigen::VectorXd fn = apply(c.z_nodes(), bag);
+  EXPECT_LT(maxabs(c.node_to_flux_dz() * fn - apply(c.z_flux(), dbag)), 1e-11);
+  EXPECT_NEAR(c.node_weights() * fn, 0.4 * std::pow(h, 2.5), 1e-12);
+  EXPECT_NEAR(c.node_weights().sum(), h, 1e-13);
+  // A cubic in z is of degree 30 in ξ: exact (and so is the surface limit) from n = 31, to round-off.
+  const Column c32(32, h, {Map::layer, 0.05});
+  const Eigen::VectorXd gn = apply(c32.z_nodes(), cubic), gf = apply(c32.z_flux(), cubic);
+  const double r1 = roundoff(c32.node_to_flux_dz(), gn), r2 = roundoff(c32.flux_to_surface_dz(), gf);
+  std::printf("cubic, n = 32: round-off bounds %.2e (node_to_flux_dz), %.2e (flux_to_surface_dz)\n", r1, r2);
+  EXPECT_LT(r1, 1e-7);  // the bound itself stays small: β = 0.27 costs a factor 14
+  EXPECT_LT(maxabs(c32.node_to_flux_dz() * gn - apply(c32.z_flux(), dcubic)), 1e-12 + r1);
+  EXPECT_NEAR(c32.flux_to_surface_dz() * gf, dcubic(h), 1e-12 + r2);
+  EXPECT_NEAR(c32.node_weights() * gn, 2.0 + 2.0 - 4.0 / 3.0 + 1.0, 1e-12);
 }
 
 TEST(ColumnLayer, OperatorsOnSmoothAndSqrtFields) {
-  // n = 40, α = 3.64: spectral accuracy on a smooth-in-z field and on sqrt(h - z) e^{z/2}.
-  const Column c(40, h, {Map::layer, 0.05});
+  // n = 48, δ = h/40 (β = 0.27): spectral accuracy on a smooth-in-z field and on sqrt(h − z) e^{z/2}
+  // (truncation allowance 1e-12 and the round-off bound of each operator).
+  const Column c(48, h, {Map::layer, 0.05});
   const Eigen::VectorXd fn = apply(c.z_nodes(), sm), ff = apply(c.z_flux(), sm);
-  EXPECT_LT(maxabs(c.node_to_flux() * fn - ff), 1e-12);
-  EXPECT_LT(maxabs(c.node_to_flux_dz() * fn - apply(c.z_flux(), dsm)), 1e-10);
-  EXPECT_LT(maxabs(c.node_dz() * fn - apply(c.z_nodes(), dsm)), 1e-10);  // surface row: the limit
-  EXPECT_LT(maxabs(c.flux_to_node() * ff - fn), 1e-12);
-  EXPECT_LT(maxabs(c.flux_to_node_dz() * ff - apply(c.z_nodes(), dsm)), 1e-10);
-  EXPECT_LT(maxabs(c.flux_dz() * ff - apply(c.z_flux(), dsm)), 1e-10);
-  EXPECT_NEAR(c.flux_to_surface() * ff, sm(h), 1e-12);
-  EXPECT_NEAR(c.flux_to_surface_dz() * ff, dsm(h), 1e-10);
-  EXPECT_NEAR(c.node_weights() * fn, Ism(h) - Ism(0.0), 1e-13);
+  auto check = [](const char* what, const Eigen::MatrixXd& D, const Eigen::VectorXd& f, const Eigen::VectorXd& exact) {
+    const double r = roundoff(D, f), e = maxabs(D * f - exact);
+    std::printf("%-28s error %.2e, round-off bound %.2e\n", what, e, r);
+    EXPECT_LT(r, 1e-7) << what;
+    EXPECT_LT(e, 1e-12 + r) << what;
+  };
+  check("smooth node_to_flux", c.node_to_flux(), fn, ff);
+  check("smooth node_to_flux_dz", c.node_to_flux_dz(), fn, apply(c.z_flux(), dsm));
+  check("smooth node_dz (surface limit)", c.node_dz(), fn, apply(c.z_nodes(), dsm));
+  check("smooth flux_to_node", c.flux_to_node(), ff, fn);
+  check("smooth flux_to_node_dz", c.flux_to_node_dz(), ff, apply(c.z_nodes(), dsm));
+  check("smooth flux_dz", c.flux_dz(), ff, apply(c.z_flux(), dsm));
+  check("smooth flux_to_surface", c.flux_to_surface(), ff, Eigen::VectorXd::Constant(1, sm(h)));
+  check("smooth flux_to_surface_dz", c.flux_to_surface_dz(), ff, Eigen::VectorXd::Constant(1, dsm(h)));
+  EXPECT_NEAR(c.node_weights() * fn, Ism(h) - Ism(0.0), 1e-12);
 
-  const Eigen::VectorXd gn = apply(c.z_nodes(), sq), gf = apply(c.z_flux(), sq);
-  EXPECT_LT(maxabs(c.node_to_flux() * gn - gf), 1e-12);
-  // dg/dz ~ (h - z)^{-1/2} is infinite at the surface: compare at the flux points and interior nodes.
-  const Eigen::VectorXd dg = apply(c.z_flux(), dsq);
-  EXPECT_LT(maxabs((c.node_to_flux_dz() * gn - dg).cwiseQuotient(dg.cwiseAbs().cwiseMax(1.0))), 1e-10);
+  const Eigen::VectorXd yn = depth_below(c, true), yf = depth_below(c, false);
+  EXPECT_LT(maxabs(yn - (h - c.z_nodes().array()).matrix()), 1e-14);  // the same points
+  const Eigen::VectorXd gn = apply(yn, sq), gf = apply(yf, sq);
+  check("sqrt node_to_flux", c.node_to_flux(), gn, gf);
+  check("sqrt flux_to_surface", c.flux_to_surface(), gf, Eigen::VectorXd::Zero(1));
+  // dg/dz ~ (h − z)^{-1/2} is infinite at the surface: at the flux points, relative where it is large;
+  // interior nodes only (the surface rows of node_dz assume a field even in t, docs/model.md §7).
+  const Eigen::VectorXd dg = apply(yf, dsq);
+  const Eigen::VectorXd rel_err = (c.node_to_flux_dz() * gn - dg).cwiseQuotient(dg.cwiseAbs().cwiseMax(1.0));
+  EXPECT_LT(maxabs(rel_err), 1e-12 + roundoff(c.node_to_flux_dz(), gn));
   const Eigen::VectorXd dgn = c.node_dz() * gn;
-  for (int j = 0; j < c.surface_node(); ++j)
-    EXPECT_NEAR(dgn(j), dsq(c.z_nodes()(j)), 1e-10 * std::max(1.0, std::abs(dsq(c.z_nodes()(j))))) << j;
-  EXPECT_NEAR(c.flux_to_surface() * gf, 0.0, 1e-12);
-  // ∫_0^h sqrt(h - z) e^{z/2} dz: the integrand in ξ is analytic; reference by a 200-point Gauss rule
-  // on the substitution h - z = u², ∫_0^{sqrt h} 2u² e^{(h - u²)/2} du.
+  const double rn = roundoff(c.node_dz(), gn);
+  for (int j = 0; j < c.surface_node(); ++j) EXPECT_NEAR(dgn(j), dsq(yn(j)), 1e-12 + rn) << j;
+  // ∫_0^h sqrt(h − z) e^{z/2} dz, by h − z = u²: ∫_0^{sqrt h} 2u² e^{(h − u²)/2} du (200-point Gauss).
   Eigen::VectorXd gx, gw;
   stripes::column::gauss_legendre(200, 0.0, std::sqrt(h), gx, gw);
   double ref = 0.0;
@@ -156,50 +207,44 @@ TEST(ColumnLayer, OperatorsOnSmoothAndSqrtFields) {
   EXPECT_NEAR(c.node_weights() * gn, ref, 1e-12);
 }
 
-TEST(ColumnLayer, QuadratureOfAStrongStretch) {
-  // α = 9.9 (δ = 2e-4 h): the metric z' is far from a polynomial; n + 2 points would not do.
-  const double d = 2e-4 * h;
-  const Column c(30, h, {Map::layer, d});
-  EXPECT_GT(c.alpha(), 9.0);
-  EXPECT_NEAR(c.node_weights().sum(), h, 1e-13);
-  // ∫ of e^{-(h - z)/δ} = δ (1 - e^{-h/δ}): resolved by the layer map at this modest degree.
-  const Eigen::VectorXd fn = (-(h - c.z_nodes().array()) / d).exp();
-  EXPECT_NEAR(c.node_weights() * fn, d, 1e-10 * d);
-}
-
 TEST(ColumnLayer, SurfaceDerivativeLimit) {
-  // dz/dξ = 0 at the surface; the row holds −f''(1)/(2hβ²). Exact for smooth fields at a degree where
-  // they are resolved: a cubic in z and Re e^{cz + iφ}.
-  for (double d : {0.3, 0.05, 0.002}) {
+  // dz/dξ = 0 at the surface; the row holds −f''(1)/(2hβ²), exact for smooth fields once resolved, to
+  // the round-off bound, which grows like 1/β² (printed).
+  for (double d : {0.2, 0.05, 0.005}) {
     const Column c(48, h, {Map::layer, d});
     EXPECT_EQ(c.dz_dxi(1.0), 0.0);
-    EXPECT_NEAR(c.flux_to_surface_dz() * apply(c.z_flux(), cubic), dcubic(h), 1e-10) << d;
-    EXPECT_NEAR(c.flux_to_surface_dz() * apply(c.z_flux(), sm), dsm(h), 1e-10) << d;
-    EXPECT_NEAR(c.node_dz().row(c.surface_node()) * apply(c.z_nodes(), sm), dsm(h), 1e-10) << d;
-    EXPECT_NEAR(c.flux_to_node_dz().row(c.surface_node()) * apply(c.z_flux(), sm), dsm(h), 1e-10) << d;
-    // Without the 1/β² the row would be off by the factor β² = (α/sinh α)²: the limit matters.
-    const double beta = c.alpha() / std::sinh(c.alpha());
-    EXPECT_GT(std::abs(beta * beta * dsm(h) - dsm(h)), 1e-3) << d;
+    const Eigen::VectorXd fn = apply(c.z_nodes(), sm), ff = apply(c.z_flux(), sm);
+    const double r1 = roundoff(c.flux_to_surface_dz(), ff), r2 = roundoff(c.node_dz().row(c.surface_node()), fn),
+                 r3 = roundoff(c.flux_to_node_dz().row(c.surface_node()), ff);
+    std::printf("delta = %.3f, beta = %.4f: round-off bounds %.2e %.2e %.2e\n", d, c.beta(), r1, r2, r3);
+    EXPECT_NEAR(c.flux_to_surface_dz() * ff, dsm(h), 1e-12 + r1) << d;
+    EXPECT_NEAR(c.node_dz().row(c.surface_node()) * fn, dsm(h), 1e-12 + r2) << d;
+    EXPECT_NEAR(c.flux_to_node_dz().row(c.surface_node()) * ff, dsm(h), 1e-12 + r3) << d;
+    // Without the 1/β² the row would be off by |f'|(1 − β²), far beyond those bounds.
+    EXPECT_GT(std::abs(dsm(h)) * (1.0 - c.beta() * c.beta()), 1e3 * (1e-12 + std::max({r1, r2, r3}))) << d;
   }
 }
 
-TEST(ColumnLayer, SmallStretchIsTheSqrtMap) {
-  // δ → h/4 is α → 0: every operator tends to the sqrt map's, the difference O(α²).
+TEST(ColumnLayer, ThickestLayerIsTheSqrtMap) {
+  // δ = h/4 is β = 1, S = t: the sqrt map's operators; δ = h/4 (1 − ε) moves them by O(ε).
   const int n = 20;
   const Column s(n, h, Map::sqrt_surface);
   auto rel = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / b.norm(); };
+  auto diff = [&](const Column& c) {
+    return std::max({rel(c.node_to_flux(), s.node_to_flux()), rel(c.node_to_flux_dz(), s.node_to_flux_dz()),
+                     rel(c.flux_to_node_dz(), s.flux_to_node_dz()), rel(c.node_dz(), s.node_dz()),
+                     rel(c.flux_dz(), s.flux_dz()), rel(c.z_nodes(), s.z_nodes()),
+                     rel(c.flux_to_surface_dz(), s.flux_to_surface_dz()), rel(c.node_weights(), s.node_weights())});
+  };
+  EXPECT_LT(diff(Column(n, h, {Map::layer, h / 4})), 1e-13);
   double prev = 1.0;
   for (double eps : {1e-2, 1e-4, 1e-6}) {
-    const Column c(n, h, {Map::layer, h / 4 * (1.0 - eps)});  // α² ≈ 4 eps
-    const double d = std::max({rel(c.node_to_flux(), s.node_to_flux()), rel(c.node_to_flux_dz(), s.node_to_flux_dz()),
-                               rel(c.flux_to_node_dz(), s.flux_to_node_dz()), rel(c.node_dz(), s.node_dz()),
-                               rel(c.flux_dz(), s.flux_dz()), rel(c.z_nodes(), s.z_nodes()),
-                               rel(c.flux_to_surface_dz(), s.flux_to_surface_dz()),
-                               rel(c.node_weights(), s.node_weights())});
-    std::printf("delta = h/4 (1 - %.0e): alpha = %.3e, max relative difference to the sqrt map %.2e\n", eps,
-                c.alpha(), d);
-    EXPECT_LT(d, 2.0 * eps);
-    EXPECT_GT(d, 0.01 * eps);  // and it is the stretch, not an identical code path
+    const Column c(n, h, {Map::layer, h / 4 * (1.0 - eps)});
+    const double d = diff(c);
+    std::printf("delta = h/4 (1 - %.0e): beta = 1 - %.3e, max relative difference to the sqrt map %.2e\n", eps,
+                1.0 - c.beta(), d);
+    EXPECT_LT(d, 10.0 * eps);
+    EXPECT_GT(d, 0.01 * eps);  // the stretch, not an identical code path
     if (eps < 1e-2) {
       EXPECT_GT(prev / d, 50.0);
     }
@@ -208,26 +253,27 @@ TEST(ColumnLayer, SmallStretchIsTheSqrtMap) {
 }
 
 TEST(ColumnLayer, SpectralConvergenceOnASurfaceLayer) {
-  // f = e^{-(h - z)/δ_f} with δ_f = 1e-3 h, a surface layer. The sqrt map needs n ~ sqrt(h/δ_f) · log;
-  // the layer map with δ = 5 δ_f converges geometrically from a low degree. Error of d/dz at the
-  // flux points, relative to max |f'| = 1/δ_f.
-  const double H = 20.0, df = 0.02;
-  auto err = [&](const Column& c) {
+  // f = e^{−(h − z)/δ_f}, a surface layer δ_f = h/2000 (the stripe mode's e^{−k(h − z)} at k = 100,
+  // h = 20). Max error of the node-to-flux interpolation, and of d/dz relative to max |f'| = 1/δ_f:
+  // the layer map with δ = 16 δ_f against the sqrt map.
+  const double H = 20.0, df = 0.01;
+  auto err = [&](const Column& c, bool dz) {
     const Eigen::VectorXd fn = (-(H - c.z_nodes().array()) / df).exp();
-    const Eigen::VectorXd d = (-(H - c.z_flux().array()) / df).exp() / df;
-    return maxabs(c.node_to_flux_dz() * fn - d) * df;
+    const Eigen::VectorXd f = (-(H - c.z_flux().array()) / df).exp();
+    return dz ? maxabs(c.node_to_flux_dz() * fn - f / df) * df : maxabs(c.node_to_flux() * fn - f);
   };
-  double prev = 1.0;
-  std::printf("%4s %12s %12s\n", "n", "sqrt", "layer");
-  for (int n : {16, 24, 32, 40, 48}) {
-    const double es = err(Column(n, H, Map::sqrt_surface)), el = err(Column(n, H, {Map::layer, 5 * df}));
-    std::printf("%4d %12.3e %12.3e\n", n, es, el);
-    if (n > 16 && prev > 1e-11) {
-      EXPECT_GT(prev / el, 20.0) << n;  // geometric: each +8 gains > 20x
+  std::printf("%4s %12s %12s %12s %12s\n", "n", "sqrt f", "layer f", "sqrt f'", "layer f'");
+  double prev = 1.0, last_sqrt = 0.0;
+  for (int n : {24, 32, 40, 48, 56, 64}) {
+    const Column s(n, H, Map::sqrt_surface), l(n, H, {Map::layer, 16 * df});
+    const double es = err(s, false), el = err(l, false), ds = err(s, true), dl = err(l, true);
+    std::printf("%4d %12.3e %12.3e %12.3e %12.3e\n", n, es, el, ds, dl);
+    if (n > 24 && prev > 1e-11) {
+      EXPECT_GT(prev / el, 5.0) << n;  // geometric: each +8 gains more than 5x
     }
-    EXPECT_LT(el, es) << n;
     prev = el;
+    last_sqrt = es;
   }
-  EXPECT_LT(prev, 1e-11);
-  EXPECT_GT(err(Column(48, H, Map::sqrt_surface)), 1e-4);  // the sqrt map is far from it at n = 48
+  EXPECT_LT(prev, 1e-10);
+  EXPECT_GT(last_sqrt, 1e3 * prev);  // the sqrt map is far behind at n = 64
 }
