@@ -1,6 +1,8 @@
 #include "stripes/column/column.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "stripes/column/lagrange.hpp"
@@ -8,6 +10,12 @@
 
 namespace stripes::column {
 namespace {
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
 
 // The operators in the reference coordinate ξ, before the metric dz/dξ is applied.
 struct XiOperators {
@@ -67,17 +75,22 @@ std::string map_name(Map m) {
 double layer_beta(double layer, double depth) {
   if (!(depth > 0)) throw std::invalid_argument("column depth must be > 0");
   if (!(layer > depth / 1024 && layer <= depth / 4))
-    throw std::invalid_argument("column layer map: layer thickness " + std::to_string(layer) +
-                                " d must satisfy depth/1024 = " + std::to_string(depth / 1024) +
-                                " d < layer <= depth/4 = " + std::to_string(depth / 4) + " d (depth/4 is the sqrt map)");
+    throw std::invalid_argument("layer map: layer thickness " + fmt(layer) + " d must satisfy depth/1024 = " +
+                                fmt(depth / 1024) + " d < layer <= depth/4 = " + fmt(depth / 4) +
+                                " d (depth/4 is the sqrt map)");
   // S(1/2) = β/2 + (1 − β)/32 = sqrt(δ/h).
   return std::min(1.0, (32.0 * std::sqrt(layer / depth) - 1.0) / 15.0);
 }
 
 double layer_for(double k, double depth) {
-  // PROVISIONAL: replaced by the measured rule.
-  (void)k;
-  return depth / 4;
+  if (!(depth > 0)) throw std::invalid_argument("column depth must be > 0");
+  k = std::abs(k);
+  // δ = sqrt(h/k)/3, between h/512 (twice the layer map's limit h/1024, where β = 0) and h/4 (the
+  // sqrt map, taken for k <= 16/(9h)). Measured basis: docs/numerics.md "Resolution that follows the
+  // surface layer".
+  const double lo = depth / 512, hi = depth / 4;
+  if (!(k > 0)) return hi;
+  return std::clamp(std::sqrt(depth / k) / 3.0, lo, hi);
 }
 
 Method parse_method(const std::string& name) {

@@ -150,8 +150,8 @@ column::Column read_column(MPI_Comm comm, const Physics& ph) {
                               0.0, io::non_negative());
   o.end();
   if (map == "layer" && layer == 0.0)
-    throw io::InputError("option -column_layer: the layer map needs its layer thickness delta (h/1024 < delta <= h/4 = " +
-                         std::to_string(ph.depth / 4) + " d); column::layer_for(k, h) gives the measured rule");
+    throw io::InputError("option -column_layer: the layer map needs its layer thickness delta [d] (h/1024 < delta <= h/4; "
+                         "column::layer_for(k, h) is the measured rule, docs/numerics.md)");
   if (map != "layer" && layer != 0.0)
     throw io::InputError("option -column_layer: only the layer map takes a layer thickness (-column_map " + map + ")");
   return build("column", [&] {

@@ -96,10 +96,10 @@ Eigen::VectorXd depth_below(const Column& c, bool nodes) {
   for (int i = 0; i < xi.size(); ++i) y(i) = h * std::pow(S_of(c.beta(), 1.0 - xi(i)), 2);
   return y;
 }
-// Round-off of applying an operator D to values f: 2 ε max_i Σ_j |D_ij| |f_j|. The layer map's metric
-// 1/z' reaches n⁴/(hβ²) at the outermost points (n² for the sqrt map's s, n² of the differentiation,
-// 1/β² of the stretch), so its derivative rows carry more round-off than the linear map's; each check
-// below is "truncation allowance + this bound", and the bound is printed.
+// Round-off of applying an operator D to values f: 2 ε max_i Σ_j |D_ij| |f_j|. The layer map's
+// derivative rows reach ~n⁴/(hβ²) at the outermost points (n² of the metric 1/z', n² of the
+// differentiation, 1/β² of the stretch), so they carry more round-off than the linear map's; each
+// check below is "truncation allowance + this bound", and the bound is printed.
 double roundoff(const Eigen::MatrixXd& D, const Eigen::VectorXd& f) {
   return 2.0 * 2.220446049250313e-16 * (D.cwiseAbs() * f.cwiseAbs()).maxCoeff();
 }
@@ -276,4 +276,23 @@ TEST(ColumnLayer, SpectralConvergenceOnASurfaceLayer) {
   }
   EXPECT_LT(prev, 1e-10);
   EXPECT_GT(last_sqrt, 1e3 * prev);  // the sqrt map is far behind at n = 64
+}
+
+TEST(ColumnLayer, LayerForRule) {
+  // δ = sqrt(h/k)/3 between h/512 and h/4 (docs/numerics.md "Resolution that follows the surface layer").
+  using stripes::column::layer_for;
+  EXPECT_NEAR(layer_for(10.0, 20.0), std::sqrt(2.0) / 3.0, 1e-15);
+  EXPECT_NEAR(layer_for(100.0, 20.0), std::sqrt(0.2) / 3.0, 1e-15);
+  EXPECT_NEAR(layer_for(-100.0, 20.0), std::sqrt(0.2) / 3.0, 1e-15);  // the sign of k does not matter
+  EXPECT_DOUBLE_EQ(layer_for(0.0, 20.0), 5.0);                          // no wave: the sqrt map
+  EXPECT_DOUBLE_EQ(layer_for(16.0 / (9.0 * 20.0) * 0.99, 20.0), 5.0);   // long waves: the sqrt map
+  EXPECT_DOUBLE_EQ(layer_for(1e9, 20.0), 20.0 / 512);                   // short waves: the thinnest allowed
+  double prev = 1e300;
+  for (double k = 0.01; k < 1e5; k *= 1.7) {
+    const double d = layer_for(k, 20.0);
+    EXPECT_LE(d, prev);
+    prev = d;
+    EXPECT_NO_THROW(Column(40, 20.0, {Map::layer, d})) << k;
+  }
+  EXPECT_THROW(layer_for(1.0, 0.0), std::invalid_argument);
 }

@@ -45,10 +45,15 @@ struct MapSpec {
 // Throws std::invalid_argument outside h/1024 < δ <= h/4.
 double layer_beta(double layer, double depth);
 
-// The layer thickness δ [d] that resolves the stripe mode of wavenumber k [1/d] in a column of depth
-// h [d] (Map::layer), so that the degree needed for a given accuracy does not grow with k. Returns
-// h/4 (the sqrt map) where no stretch is needed. Measured basis: docs/numerics.md "Resolution that
-// follows the surface layer".
+// The layer thickness δ [d] of Map::layer for the stripe mode at cross-slope wavenumber k [1/d] in a
+// column of depth h [d]: δ = sqrt(h/k)/3, clamped to [h/512, h/4] (h/4, the sqrt map, for
+// k <= 16/(9h); k = 0 gives h/4). Measured basis (docs/numerics.md "Resolution that follows the
+// surface layer"): model C, jop2006 glass beads, Φ = 0.65 − 0.3 I, μ_b = 0, h = 20, θ = 29.9°, k_x = 0:
+// the stripe eigenvalue is within 1e-3 / 1e-4 (relative) from degree 23–31 / 24–36 at every
+// k = 1, 3, 10, 30, 100, against 25 → 84 / 31 → 104 with the sqrt map. The best δ falls like k^{-1/2};
+// the sqrt(h) is an assumption (h = 10, k = 30 checked: as good as 1.5/sqrt(k), the data do not
+// separate them). Round-off in the eigenproblem limits σ to ~1e-5 relative at k >= 10 for every map,
+// and with this δ it grows past n ≈ 48: use a degree near 40, not a ladder to 80+.
 double layer_for(double k, double depth);
 
 enum class Method { chebyshev, fd2, fd4 };
