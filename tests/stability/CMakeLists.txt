@@ -6,3 +6,4 @@ stripes_gtest(test_shortwave PETSC LABELS verification SOURCES test_shortwave.cp
 stripes_gtest(test_onset PETSC LABELS verification SOURCES test_onset.cpp)
 stripes_gtest(test_fd_spectrum PETSC LABELS verification SOURCES test_fd_spectrum.cpp)
 stripes_gtest(test_surface PETSC LABELS verification SOURCES test_surface.cpp)
+stripes_gtest(test_surface_limit PETSC LABELS verification SOURCES test_surface_limit.cpp)

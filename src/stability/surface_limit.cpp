@@ -1,0 +1,359 @@
+// The short-wave limit of model C's surface layer (docs/model.md §15). The equations are written
+// here by hand from docs/model.md §4.5 in the layer variables, so that they check the column's
+// dual-number tangent rather than repeat it.
+#include "stripes/stability/surface_limit.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "stripes/rheology/friction.hpp"
+
+namespace stripes::stability {
+namespace {
+
+constexpr double kInfinite = 1e8;
+
+// Chebyshev–Gauss–Lobatto points x_j = −cos(π j / N), j = 0..N (x_0 = −1), and d/dx on them.
+void chebyshev(int N, Eigen::VectorXd& x, Eigen::MatrixXd& D) {
+  x.resize(N + 1);
+  for (int j = 0; j <= N; ++j) x(j) = -std::cos(M_PI * j / N);
+  D.setZero(N + 1, N + 1);
+  auto c = [N](int j) { return (j == 0 || j == N) ? 2.0 : 1.0; };
+  for (int i = 0; i <= N; ++i)
+    for (int j = 0; j <= N; ++j)
+      if (i != j) D(i, j) = c(i) / c(j) * (((i + j) % 2) ? -1.0 : 1.0) / (x(i) - x(j));
+  for (int i = 0; i <= N; ++i) D(i, i) = -D.row(i).sum();
+}
+
+// The discrete half-line problem A q = s B q, q = (U_j, V_j, W_j, F_j for j = 0..n−1, E); node n
+// (t = ∞) carries zero fields and is left out.
+struct Discrete {
+  int n = 0;
+  Eigen::VectorXd t;
+  Eigen::MatrixXd A, B;
+};
+
+Discrete discretise(const SurfaceLayerCoefficients& k, double eps, int n, double L) {
+  if (n < 4) throw std::invalid_argument("surface limit: need at least 4 collocation points");
+  if (!(L > 0)) throw std::invalid_argument("surface limit: map scale L must be positive");
+  Eigen::VectorXd x;
+  Eigen::MatrixXd Dx;
+  chebyshev(n, x, Dx);
+  Discrete d;
+  d.n = n;
+  d.t.resize(n);
+  Eigen::VectorXd dxdt(n);
+  for (int j = 0; j < n; ++j) {
+    d.t(j) = L * (1 + x(j)) / (1 - x(j));
+    dxdt(j) = (1 - x(j)) * (1 - x(j)) / (2 * L);
+  }
+  const Eigen::MatrixXd Dt = dxdt.asDiagonal() * Dx.topLeftCorner(n, n);  // d/dt, field zero at t = ∞
+  const Eigen::MatrixXd D2 = Dt * Dt;
+  const int N = 4 * n + 1, iU = 0, iV = n, iW = 2 * n, iF = 3 * n, iE = 4 * n;
+  const double c = std::sqrt(k.phi * std::cos(k.theta));  // sqrt(a), P = a ζ
+  const double I = k.I, mu = k.mu, mub = k.mu_b, st = std::sin(k.theta), ct = std::cos(k.theta);
+  const Eigen::ArrayXd t = d.t.array(), t2 = t * t;
+
+  // Scaled stresses at the nodes as rows over q (docs/model.md §15.2):
+  //   p̂ = −(c/I) U_t − (2c²/(IΦ′)) t² F,   Ŝxz = μ p̂ + (c² μ′/Φ′) t² F,   Ŝyz = (μc/I)(t W − V_t/2),
+  //   Ŝzz = −p̂ − (c/2I)(4μ/3 + μ_b) W_t + (c/I)(2μ/3 − μ_b) t V,
+  //   Ŝyy = −p̂ − (c/I)(4μ/3 + μ_b) t V + (c/2I)(2μ/3 − μ_b) W_t.
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(n, N), Sxz, Syz = Eigen::MatrixXd::Zero(n, N), Szz, Syy;
+  p.middleCols(iU, n) = -(c / I) * Dt;
+  p.middleCols(iF, n).diagonal() = (-2 * c * c / (I * k.dphi) * t2).matrix();
+  Sxz = mu * p;
+  Sxz.middleCols(iF, n).diagonal() += (c * c * k.dmu / k.dphi * t2).matrix();
+  Syz.middleCols(iW, n).diagonal() = (mu * c / I * t).matrix();
+  Syz.middleCols(iV, n) = -(mu * c / (2 * I)) * Dt;
+  Szz = -p;
+  Szz.middleCols(iW, n) += -(c / (2 * I)) * (4 * mu / 3 + mub) * Dt;
+  Szz.middleCols(iV, n).diagonal() += ((c / I) * (2 * mu / 3 - mub) * t).matrix();
+  Syy = -p;
+  Syy.middleCols(iV, n).diagonal() += (-(c / I) * (4 * mu / 3 + mub) * t).matrix();
+  Syy.middleCols(iW, n) += (c / (2 * I)) * (2 * mu / 3 - mub) * Dt;
+  // ∂_Z = (1/2t) ∂_t at interior nodes; the stresses vanish at t = ∞.
+  const Eigen::MatrixXd dSxz = Dt * Sxz, dSyz = Dt * Syz, dSzz = Dt * Szz;
+
+  // J q + s B q = 0 rows; A = −J.
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N, N);
+  d.B.setZero(N, N);
+  for (int j = 1; j < n; ++j) {
+    const double h = 1.0 / (2 * t(j));
+    // x: ε Φ (s U + I c t W) = −(μ c t / I) U − ∂_Z Ŝxz + sinθ F
+    J.row(iU + j) = -h * dSxz.row(j);
+    J(iU + j, iU + j) += -(mu * c / I) * t(j);
+    J(iU + j, iF + j) += st;
+    J(iU + j, iW + j) += -eps * k.phi * I * c * t(j);
+    d.B(iU + j, iU + j) = -eps * k.phi;
+    // y: ε Φ s V = Ŝyy − ∂_Z Ŝyz
+    J.row(iV + j) = Syy.row(j) - h * dSyz.row(j);
+    d.B(iV + j, iV + j) = -eps * k.phi;
+    // z: ε Φ s W = −Ŝyz − ∂_Z Ŝzz − cosθ F
+    J.row(iW + j) = -Syz.row(j) - h * dSzz.row(j);
+    J(iW + j, iF + j) += -ct;
+    d.B(iW + j, iW + j) = -eps * k.phi;
+    // mass: s F = Φ (V + W_Z)
+    J(iF + j, iV + j) = -k.phi;
+    J.block(iF + j, iW, 1, n) = -k.phi * h * Dt.row(j);
+    d.B(iF + j, iF + j) = 1;
+  }
+  // Surface t = 0: traction on the deflected surface, mass with W_Z(0) = W_tt(0)/2 (W_t(0) = 0 follows
+  // from the x and z traction rows, §15.2), kinematic s E = W(0).
+  J.row(iU) = Sxz.row(0);
+  J(iU, iE) = -k.phi * st;
+  J.row(iV) = Syz.row(0);
+  J.row(iW) = Szz.row(0);
+  J(iW, iE) = k.phi * ct;
+  J(iF, iV) = -k.phi;
+  J.block(iF, iW, 1, n) += -k.phi * 0.5 * D2.row(0);
+  d.B(iF, iF) = 1;
+  J(iE, iW) = -1;
+  d.B(iE, iE) = 1;
+  d.A = -J;
+  return d;
+}
+
+std::vector<std::complex<double>> sorted_finite(const Eigen::VectorXcd& ev) {
+  std::vector<std::complex<double>> out;
+  for (int i = 0; i < ev.size(); ++i)
+    if (std::isfinite(ev(i).real()) && std::isfinite(ev(i).imag()) && std::abs(ev(i)) < kInfinite) out.push_back(ev(i));
+  std::sort(out.begin(), out.end(), [](auto a, auto b) { return a.real() > b.real(); });
+  return out;
+}
+
+// At ε = 0 the velocity rows carry no s: eliminate U, V, W and solve the standard problem on (F, E).
+// K = A₂₂ − A₂₁ A₁₁⁻¹ A₁₂ with block 1 the momentum rows / velocity columns.
+Eigen::MatrixXd reduced(const Discrete& d) {
+  const int n = d.n, nv = 3 * n, ns = n + 1;
+  const Eigen::MatrixXd A11 = d.A.topLeftCorner(nv, nv), A12 = d.A.topRightCorner(nv, ns);
+  const Eigen::MatrixXd A21 = d.A.bottomLeftCorner(ns, nv), A22 = d.A.bottomRightCorner(ns, ns);
+  return A22 - A21 * A11.partialPivLu().solve(A12);
+}
+
+}  // namespace
+
+SurfaceLayerCoefficients surface_layer_coefficients(const model::ColumnModel& m, const Eigen::VectorXd& q0) {
+  const auto& ph = m.physics();
+  if (ph.kind != model::Kind::compressible)
+    throw std::invalid_argument("surface limit: model C only (N and I have no compaction, §12)");
+  if (ph.p_min > 0)
+    throw std::invalid_argument("surface limit: P0 > 0 removes the surface degeneracy; the k^-1/2 layer scaling does not apply");
+  const Eigen::VectorXd I = m.inertial_number_flux(q0), phi = m.phi_flux(q0);
+  const double Im = I.mean(), phim = phi.mean();
+  if ((I.array() - Im).abs().maxCoeff() > 1e-6 * Im || (phi.array() - phim).abs().maxCoeff() > 1e-6 * phim)
+    throw std::invalid_argument("surface limit: the base state's I is not uniform");
+  SurfaceLayerCoefficients c;
+  c.theta = ph.theta;
+  c.I = Im;
+  c.mu = ph.friction->mu(Im);
+  c.dmu = ph.friction->dmu(Im);
+  c.phi = ph.dilatancy->phi(Im);
+  c.dphi = ph.dilatancy->dphi(Im);
+  c.mu_b = ph.mu_b;
+  return c;
+}
+
+SurfaceLayerCoefficients surface_layer_coefficients(const model::Physics& ph) {
+  if (ph.kind != model::Kind::compressible)
+    throw std::invalid_argument("surface limit: model C only (N and I have no compaction, §12)");
+  if (ph.p_min > 0)
+    throw std::invalid_argument("surface limit: P0 > 0 removes the surface degeneracy; the k^-1/2 layer scaling does not apply");
+  double I = NAN;
+  for (const auto& r : rheology::solve_mu(*ph.friction, std::tan(ph.theta)))
+    if (r.dmu > 0) {
+      I = r.I;
+      break;
+    }
+  if (!std::isfinite(I)) throw std::invalid_argument("surface limit: no rising root of mu(I) = tan(theta)");
+  SurfaceLayerCoefficients c;
+  c.theta = ph.theta;
+  c.I = I;
+  c.mu = ph.friction->mu(I);
+  c.dmu = ph.friction->dmu(I);
+  c.phi = ph.dilatancy->phi(I);
+  c.dphi = ph.dilatancy->dphi(I);
+  c.mu_b = ph.mu_b;
+  return c;
+}
+
+std::vector<std::complex<double>> half_line_eigenvalues(const SurfaceLayerCoefficients& c, double eps, int n, double L) {
+  const Discrete d = discretise(c, eps, n, L);
+  if (eps == 0) {
+    Eigen::EigenSolver<Eigen::MatrixXd> es(reduced(d), false);
+    return sorted_finite(es.eigenvalues());
+  }
+  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> ges(d.A, d.B, false);
+  const Eigen::VectorXcd a = ges.alphas();
+  const Eigen::VectorXd b = ges.betas();
+  Eigen::VectorXcd ev(a.size());
+  for (int i = 0; i < a.size(); ++i)
+    ev(i) = std::abs(b(i)) > std::abs(a(i)) / kInfinite ? a(i) / b(i)
+                                                         : std::complex<double>(std::numeric_limits<double>::infinity());
+  return sorted_finite(ev);
+}
+
+HalfLineMode half_line_mode(const SurfaceLayerCoefficients& c, double eps, int n, double L) {
+  const Discrete d = discretise(c, eps, n, L);
+  HalfLineMode m;
+  m.t = d.t;
+  Eigen::VectorXcd q;
+  // The rightmost eigenvalue, then its null vector of A − s B by a full-pivot LU of the shifted pencil
+  // (inverse iteration, two steps).
+  const auto ev = half_line_eigenvalues(c, eps, n, L);
+  if (ev.empty()) throw std::runtime_error("surface limit: no finite eigenvalue");
+  m.s = ev.front();
+  const Eigen::MatrixXcd Ac = d.A.cast<std::complex<double>>(), Bc = d.B.cast<std::complex<double>>();
+  const Eigen::MatrixXcd shifted = Ac - (m.s * (1 + 1e-12)) * Bc;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu(shifted);
+  q = Eigen::VectorXcd::Ones(d.A.rows());
+  for (int it = 0; it < 3; ++it) {
+    q = lu.solve(Bc * q);
+    q /= q.cwiseAbs().maxCoeff();
+  }
+  m.U = q.segment(0, n);
+  m.V = q.segment(n, n);
+  m.W = q.segment(2 * n, n);
+  m.F = q.segment(3 * n, n);
+  m.E = q(4 * n);
+  const double w = m.W.cwiseAbs().maxCoeff();
+  if (w > 0) {
+    m.U /= w;
+    m.V /= w;
+    m.W /= w;
+    m.F /= w;
+    m.E /= w;
+  }
+  return m;
+}
+
+SurfaceLimit surface_limit(const model::ColumnModel& m, const Eigen::VectorXd& q0, const SurfaceLimitSettings& st) {
+  SurfaceLimit r;
+  SurfaceLayerCoefficients c;
+  try {
+    c = surface_layer_coefficients(m, q0);
+  } catch (const std::invalid_argument& e) {
+    r.reason = std::string("not certified: ") + e.what();
+    return r;
+  }
+  return surface_limit(c, st);
+}
+
+SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimitSettings& st) {
+  SurfaceLimit r;
+  const auto& deg = st.degrees;
+  if (deg.size() < 2) throw std::invalid_argument("surface limit: need at least two degrees");
+  std::vector<std::vector<std::complex<double>>> spectra;
+  for (int n : deg) spectra.push_back(half_line_eigenvalues(c, 0.0, n, st.map_scale));
+  // Isolated: off the continuum s <= 0 (real), and present at the two finest degrees to agree_tol.
+  auto off_continuum = [](std::complex<double> s) { return s.real() > 0 || std::abs(s.imag()) > 1e-6 * std::abs(s); };
+  auto tol = [&](std::complex<double> s) { return st.agree_tol * std::max(std::abs(s), 1e-3); };
+  const auto& fine = spectra.back();
+  const auto& prev = spectra[spectra.size() - 2];
+  for (const auto& s : fine) {
+    if (!off_continuum(s)) continue;
+    double best = INFINITY;
+    for (const auto& q : prev) best = std::min(best, std::abs(s - q));
+    if (best < tol(s) && (s.imag() >= 0)) r.isolated.push_back(s);
+  }
+  if (r.isolated.empty()) {
+    r.sign = 0;
+    std::ostringstream os;
+    os << "not certified: no converged isolated limit eigenvalue off s <= 0 (the limit's continuous spectrum); "
+       << "rightmost at n = " << deg.back() << ": " << (fine.empty() ? NAN : fine.front().real());
+    r.reason = os.str();
+    return r;
+  }
+  r.s0 = r.isolated.front();
+  for (size_t i = 0; i < spectra.size(); ++i) {
+    double best = INFINITY, val = NAN;
+    for (const auto& q : spectra[i])
+      if (std::abs(q - r.s0) < best) best = std::abs(q - r.s0), val = q.real();
+    r.s0_by_degree.push_back(val);
+  }
+  r.s0_error = std::abs(r.s0_by_degree.back() - r.s0_by_degree[r.s0_by_degree.size() - 2]);
+  if (deg.size() >= 3) {
+    const size_t m = deg.size();
+    const double e1 = std::abs(r.s0_by_degree[m - 3] - r.s0_by_degree[m - 1]);
+    const double e2 = std::abs(r.s0_by_degree[m - 2] - r.s0_by_degree[m - 1]);
+    if (e1 > 0 && e2 > 0) r.observed_order = std::log(e1 / e2) / std::log(double(deg[m - 2]) / deg[m - 3]);
+  }
+  // First correction: s(ε) for the branch of s₀, one-sided second-order difference at ε = h, 2h
+  // (ε < 0 reverses the inertia and is not usable).
+  auto branch_at = [&](double eps) {
+    const auto ev = half_line_eigenvalues(c, eps, deg.back(), st.map_scale);
+    std::complex<double> best = NAN;
+    double dist = INFINITY;
+    for (const auto& q : ev)
+      if (std::abs(q - r.s0) < dist) dist = std::abs(q - r.s0), best = q;
+    return best;
+  };
+  const double h = st.eps_fd;
+  const auto s_h = branch_at(h), s_2h = branch_at(2 * h);
+  r.s1 = (4 * s_h.real() - s_2h.real() - 3 * r.s0.real()) / (2 * h);
+  r.sign = r.s0.real() > 0 ? 1 : -1;
+  // k*: the first correction is margin |Re s₀| at k*; beyond, |s₁| k^{-2} < margin |Re s₀|.
+  const double a0 = std::abs(r.s0.real());
+  r.k_star = r.s1 == 0 ? 0.0 : std::sqrt(std::abs(r.s1) / (st.margin * a0));
+  // Check the two-term expansion at ε* = k*^{-2} against the half-line solve there.
+  const double eps_star = 1.0 / (r.k_star * r.k_star);
+  const auto s_star = branch_at(eps_star);
+  const double expansion = r.s0.real() + r.s1 * eps_star;
+  const bool converged = r.s0_error <= tol(r.s0);
+  const bool expansion_ok = std::abs(s_star.real() - expansion) < 0.25 * a0 && (s_star.real() > 0) == (r.s0.real() > 0);
+  std::ostringstream os;
+  os.precision(6);
+  os << "s0 = " << r.s0.real() << (r.s0.imag() != 0 ? " (complex)" : "") << " +- " << r.s0_error << ", s1 = " << r.s1
+     << ", k* = " << r.k_star << " (half-line s at k*: " << s_star.real() << ", two-term " << expansion << ")";
+  if (!converged)
+    r.reason = "not certified: s0 not converged to agree_tol; " + os.str();
+  else if (!expansion_ok)
+    r.reason = "not certified: the two-term expansion fails at k*; " + os.str();
+  else {
+    r.certified = true;
+    r.reason = std::string(r.sign > 0 ? "certified growing tail: " : "certified decaying tail: ") + os.str();
+  }
+  return r;
+}
+
+}  // namespace stripes::stability
+
+namespace stripes::stability {
+
+SurfaceLimitOnset surface_limit_onset(model::Physics ph, double theta_lo, double theta_hi, double tol,
+                                      const SurfaceLimitSettings& st) {
+  auto s0_at = [&](double th) {
+    ph.theta = th;
+    const auto r = surface_limit(surface_layer_coefficients(ph), st);
+    return (r.certified && r.sign > 0) ? r.s0.real() : NAN;
+  };
+  SurfaceLimitOnset o;
+  double lo = theta_lo, hi = theta_hi, s_hi = s0_at(hi);
+  if (std::isfinite(s0_at(lo)) || !std::isfinite(s_hi))
+    throw std::runtime_error("surface limit onset: need no isolated s0 at theta_lo and s0 > 0 at theta_hi");
+  double prev_hi = NAN, s_prev = NAN;
+  while (hi - lo > tol) {
+    const double mid = 0.5 * (lo + hi), s = s0_at(mid);
+    if (std::isfinite(s)) {
+      prev_hi = hi, s_prev = s_hi;
+      hi = mid, s_hi = s;
+    } else {
+      lo = mid;
+    }
+  }
+  o.lo = lo;
+  o.hi = hi;
+  o.s0_hi = s_hi;
+  if (std::isfinite(prev_hi)) {
+    o.slope = (s_prev - s_hi) / (prev_hi - hi);
+    o.theta = std::clamp(hi - s_hi / o.slope, lo, hi);
+  } else {
+    o.theta = 0.5 * (lo + hi);
+  }
+  return o;
+}
+
+}  // namespace stripes::stability
