@@ -134,6 +134,39 @@ Eigen::MatrixXd reduced(const Discrete& d) {
   return A22 - A21 * A11.partialPivLu().solve(A12);
 }
 
+// At ε > 0 the velocity rows carry ε s: the eigenvalue near `guess` as the fixed point of
+// s ↦ the eigenvalue nearest s of K(s) = A₂₂ − A₂₁ (A₁₁ − s B₁₁)⁻¹ A₁₂ (a contraction of size O(ε)),
+// which keeps the accuracy of the ε = 0 reduction (dense QZ on the full pencil loses digits to its
+// many infinite eigenvalues).
+std::complex<double> refined(const Discrete& d, std::complex<double> guess) {
+  const int n = d.n, nv = 3 * n, ns = n + 1;
+  using M = Eigen::MatrixXcd;
+  const M A = d.A.cast<std::complex<double>>(), B = d.B.cast<std::complex<double>>();
+  const M A11 = A.topLeftCorner(nv, nv), B11 = B.topLeftCorner(nv, nv), A12 = A.topRightCorner(nv, ns);
+  const M A21 = A.bottomLeftCorner(ns, nv), A22 = A.bottomRightCorner(ns, ns);
+  // F(s): the eigenvalue of K(s) nearest s; the root of g(s) = F(s) − s by secant steps.
+  auto F = [&](std::complex<double> s) {
+    const M K = A22 - A21 * (A11 - s * B11).partialPivLu().solve(A12);
+    Eigen::ComplexEigenSolver<M> es(K, false);
+    std::complex<double> best = s;
+    double dist = INFINITY;
+    for (int i = 0; i < es.eigenvalues().size(); ++i)
+      if (std::abs(es.eigenvalues()(i) - s) < dist) dist = std::abs(es.eigenvalues()(i) - s), best = es.eigenvalues()(i);
+    return best;
+  };
+  std::complex<double> x0 = guess, g0 = F(x0) - x0, x1 = x0 + g0, s = x1;
+  for (int it = 0; it < 40; ++it) {
+    const std::complex<double> g1 = F(x1) - x1;
+    if (std::abs(g1) <= 1e-14 * std::max(1e-3, std::abs(x1)) || g1 == g0) {
+      s = x1;
+      break;
+    }
+    const std::complex<double> x2 = x1 - g1 * (x1 - x0) / (g1 - g0);
+    x0 = x1, g0 = g1, x1 = x2, s = x2;
+  }
+  return s;
+}
+
 }  // namespace
 
 SurfaceLayerCoefficients surface_layer_coefficients(const model::ColumnModel& m, const Eigen::VectorXd& q0) {
@@ -194,6 +227,11 @@ std::vector<std::complex<double>> half_line_eigenvalues(const SurfaceLayerCoeffi
     ev(i) = std::abs(b(i)) > std::abs(a(i)) / kInfinite ? a(i) / b(i)
                                                          : std::complex<double>(std::numeric_limits<double>::infinity());
   return sorted_finite(ev);
+}
+
+std::complex<double> half_line_branch(const SurfaceLayerCoefficients& c, double eps, int n, double L,
+                                      std::complex<double> guess) {
+  return refined(discretise(c, eps, n, L), guess);
 }
 
 HalfLineMode half_line_mode(const SurfaceLayerCoefficients& c, double eps, int n, double L) {
@@ -283,14 +321,7 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
   }
   // First correction: s(ε) for the branch of s₀, one-sided second-order difference at ε = h, 2h
   // (ε < 0 reverses the inertia and is not usable).
-  auto branch_at = [&](double eps) {
-    const auto ev = half_line_eigenvalues(c, eps, deg.back(), st.map_scale);
-    std::complex<double> best = NAN;
-    double dist = INFINITY;
-    for (const auto& q : ev)
-      if (std::abs(q - r.s0) < dist) dist = std::abs(q - r.s0), best = q;
-    return best;
-  };
+  auto branch_at = [&](double eps) { return half_line_branch(c, eps, deg.back(), st.map_scale, r.s0); };
   const double h = st.eps_fd;
   const auto s_h = branch_at(h), s_2h = branch_at(2 * h);
   r.s1 = (4 * s_h.real() - s_2h.real() - 3 * r.s0.real()) / (2 * h);
@@ -298,20 +329,27 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
   // k*: the first correction is margin |Re s₀| at k*; beyond, |s₁| k^{-2} < margin |Re s₀|.
   const double a0 = std::abs(r.s0.real());
   r.k_star = r.s1 == 0 ? 0.0 : std::sqrt(std::abs(r.s1) / (st.margin * a0));
-  // Check the two-term expansion at ε* = k*^{-2} against the half-line solve there.
+  // Check the two-term expansion against the half-line solve at ε* = k*^{-2} and three smaller ε
+  // (ε*/4^j): within a quarter of |s₀| and of s₀'s sign at each.
   const double eps_star = 1.0 / (r.k_star * r.k_star);
-  const auto s_star = branch_at(eps_star);
-  const double expansion = r.s0.real() + r.s1 * eps_star;
+  bool expansion_ok = true;
+  double worst = 0;
+  for (int j = 0; j < 4; ++j) {
+    const double e = eps_star * std::pow(0.25, j);
+    const auto sj = branch_at(e);
+    const double dev = std::abs(sj.real() - (r.s0.real() + r.s1 * e));
+    worst = std::max(worst, dev);
+    if (!(dev < 0.25 * a0) || ((sj.real() > 0) != (r.s0.real() > 0))) expansion_ok = false;
+  }
   const bool converged = r.s0_error <= tol(r.s0);
-  const bool expansion_ok = std::abs(s_star.real() - expansion) < 0.25 * a0 && (s_star.real() > 0) == (r.s0.real() > 0);
   std::ostringstream os;
   os.precision(6);
   os << "s0 = " << r.s0.real() << (r.s0.imag() != 0 ? " (complex)" : "") << " +- " << r.s0_error << ", s1 = " << r.s1
-     << ", k* = " << r.k_star << " (half-line s at k*: " << s_star.real() << ", two-term " << expansion << ")";
+     << ", k* = " << r.k_star << " (largest |s - s0 - s1/k^2| on k*, 2k*, 4k*, 8k*: " << worst << ")";
   if (!converged)
     r.reason = "not certified: s0 not converged to agree_tol; " + os.str();
   else if (!expansion_ok)
-    r.reason = "not certified: the two-term expansion fails at k*; " + os.str();
+    r.reason = "not certified: the two-term expansion fails between k* and 8k*; " + os.str();
   else {
     r.certified = true;
     r.reason = std::string(r.sign > 0 ? "certified growing tail: " : "certified decaying tail: ") + os.str();
@@ -325,34 +363,53 @@ namespace stripes::stability {
 
 SurfaceLimitOnset surface_limit_onset(model::Physics ph, double theta_lo, double theta_hi, double tol,
                                       const SurfaceLimitSettings& st) {
+  // Existence of a converged real s₀ > 0 at the two finest degrees (not the full certificate: near
+  // θ_∞ s₀ → 0 and k* → ∞).
+  const int n1 = st.degrees[st.degrees.size() - 2], n2 = st.degrees.back();
   auto s0_at = [&](double th) {
     ph.theta = th;
-    const auto r = surface_limit(surface_layer_coefficients(ph), st);
-    return (r.certified && r.sign > 0) ? r.s0.real() : NAN;
+    const auto c = surface_layer_coefficients(ph);
+    const auto a = half_line_eigenvalues(c, 0.0, n1, st.map_scale), b = half_line_eigenvalues(c, 0.0, n2, st.map_scale);
+    const auto s = b.front();
+    if (!(s.real() > 0) || std::abs(s.imag()) > 1e-6 * std::abs(s)) return double(NAN);
+    double best = INFINITY;
+    for (const auto& q : a) best = std::min(best, std::abs(q - s));
+    return best <= st.agree_tol * std::max(std::abs(s), 1e-3) ? s.real() : double(NAN);
   };
   SurfaceLimitOnset o;
   double lo = theta_lo, hi = theta_hi, s_hi = s0_at(hi);
   if (std::isfinite(s0_at(lo)) || !std::isfinite(s_hi))
     throw std::runtime_error("surface limit onset: need no isolated s0 at theta_lo and s0 > 0 at theta_hi");
-  double prev_hi = NAN, s_prev = NAN;
   while (hi - lo > tol) {
     const double mid = 0.5 * (lo + hi), s = s0_at(mid);
-    if (std::isfinite(s)) {
-      prev_hi = hi, s_prev = s_hi;
+    if (std::isfinite(s))
       hi = mid, s_hi = s;
-    } else {
+    else
       lo = mid;
-    }
   }
   o.lo = lo;
   o.hi = hi;
   o.s0_hi = s_hi;
-  if (std::isfinite(prev_hi)) {
-    o.slope = (s_prev - s_hi) / (prev_hi - hi);
-    o.theta = std::clamp(hi - s_hi / o.slope, lo, hi);
-  } else {
+  // s₀ → 0 at θ_∞ with its φ′ concentrated in √Z ~ s₀ (the continuum edge at the surface), so the
+  // collocation loses s₀ slightly above θ_∞: take the root of the parabola through s₀ at hi + j δ,
+  // j = 1, 2, 3, δ = 25 tol (where s₀ is resolved), clamped to [lo − 25 tol, hi].
+  const double dl = 25 * tol;
+  double x[3], y[3];
+  for (int j = 0; j < 3; ++j) x[j] = hi + (j + 1) * dl, y[j] = s0_at(x[j]);
+  if (!(std::isfinite(y[0]) && std::isfinite(y[1]) && std::isfinite(y[2]))) {
     o.theta = 0.5 * (lo + hi);
+    return o;
   }
+  // Newton form: y = y0 + a (θ − x0) + b (θ − x0)(θ − x1).
+  const double a = (y[1] - y[0]) / dl, b = ((y[2] - y[1]) / dl - a) / (2 * dl);
+  o.slope = a - b * dl;  // dy/dθ at x0
+  double th = x[0] - y[0] / o.slope;
+  for (int it = 0; it < 20; ++it) {
+    const double f = y[0] + a * (th - x[0]) + b * (th - x[0]) * (th - x[1]);
+    const double df = a + b * (2 * th - x[0] - x[1]);
+    th -= f / df;
+  }
+  o.theta = std::clamp(th, lo - dl, hi);
   return o;
 }
 

@@ -49,6 +49,11 @@ SurfaceLayerCoefficients surface_layer_coefficients(const model::Physics& ph);
 std::vector<std::complex<double>> half_line_eigenvalues(const SurfaceLayerCoefficients& c, double eps, int n,
                                                         double L = 1.5);
 
+// The eigenvalue of the half-line problem at ε nearest `guess` (a continuation of a limit eigenvalue
+// to ε > 0), by a fixed-point iteration on the ε = 0 reduction; as accurate as the ε = 0 solve.
+std::complex<double> half_line_branch(const SurfaceLayerCoefficients& c, double eps, int n, double L,
+                                      std::complex<double> guess);
+
 // The eigenvector of the rightmost eigenvalue at ε: fields U, V, W, F at the nodes t_j (j = 0 the
 // surface), and E. Normalised to max |W| = 1. For the location of the mode.
 struct HalfLineMode {
@@ -92,14 +97,16 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
 
 // The angle θ_∞ at which the limit's isolated eigenvalue leaves the continuum edge s = 0 (the
 // short-wave end of the surface mode's neutral curve): s₀ > 0 above it, no isolated eigenvalue
-// below. Bisection on the existence of a converged s₀ > 0 in [theta_lo, theta_hi] [rad], to tol [rad],
-// then refined by the straight-line root of s₀ through the two smallest positive values found. Throws
-// std::runtime_error when the bracket does not hold a sign change.
+// below. Bisection on the existence of a converged real s₀ > 0 (two finest degrees) in
+// [theta_lo, theta_hi] [rad], to tol [rad]; then θ_∞ is the root of the parabola through s₀ at three
+// angles 25, 50, 75 tol above the bracket (s₀ → 0 with a φ′ layer √Z ~ s₀ that no fixed grid resolves
+// all the way down, so the bracket's upper end is where the solver loses it, slightly above θ_∞).
+// Throws std::runtime_error when the bracket does not hold a sign change.
 struct SurfaceLimitOnset {
   double theta = NAN;   // [rad]
   double lo = NAN, hi = NAN;  // bracket: no isolated s₀ at lo, s₀ > 0 at hi
   double s0_hi = NAN;   // s₀ at hi
-  double slope = NAN;   // ds₀/dθ near θ_∞ [1/rad]
+  double slope = NAN;   // ds₀/dθ at 25 tol above the bracket [1/rad]
 };
 SurfaceLimitOnset surface_limit_onset(model::Physics ph, double theta_lo, double theta_hi, double tol,
                                       const SurfaceLimitSettings& st = {});
