@@ -88,10 +88,16 @@ struct SurfaceLimit {
 };
 
 // The limit of the surface-layer problem for (m, q0), with its convergence check and certificate.
-// Certified means: the rightmost isolated limit eigenvalue s₀ converged to agree_tol, and k* found
-// from s₁ (the first correction, ε = k^{-2}), checked against the half-line solve at ε* = k*^{-2}.
-// When there is no isolated eigenvalue (only the continuum s <= 0 of the limit), sign = −1 only in the
-// sense that nothing isolated grows: certified = false with the reason, because the continuum touches 0.
+// Certified means: the rightmost isolated limit eigenvalue s₀ converged to agree_tol between the two
+// finest degrees, k* = sqrt(|s₁| / (margin |Re s₀|)) from the first correction s₁ (ε = k^{-2}), and the
+// two-term expansion s₀ + s₁ k^{-2} agrees with the direct half-line solve at k*, 2k*, 4k*, 8k* to
+// within |Re s₀|/4 with the sign of Re s₀. Then sign(Re σ) = sign(Re s₀) for k > k* on this branch, in
+// the asymptotic sense of docs/model.md §15.5 (the O(k^{-4}) remainder is checked, not bounded; the
+// wall term e^{-2kh} is not included). With no isolated eigenvalue (only the limit's continuum
+// s <= 0): sign = 0, certified = false, with the reason: the continuum touches 0 at every k, so
+// "stable" cannot be certified by the limit, only "no surface-layer mode grows like k^{-1/2}".
+// The column-facing overload returns certified = false with the reason where the limit does not
+// apply (not model C, P₀ > 0, non-uniform base state).
 SurfaceLimit surface_limit(const model::ColumnModel& m, const Eigen::VectorXd& q0, const SurfaceLimitSettings& st = {});
 SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimitSettings& st = {});
 
