@@ -16,6 +16,7 @@ namespace stripes::stability {
 namespace {
 
 constexpr double kInfinite = 1e8;
+constexpr double kZeroFloor = 1e-7;  // |s| below this is the discrete continuum edge s = 0
 
 // Chebyshev–Gauss–Lobatto points x_j = −cos(π j / N), j = 0..N (x_0 = −1), and d/dx on them.
 void chebyshev(int N, Eigen::VectorXd& x, Eigen::MatrixXd& D) {
@@ -287,7 +288,10 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
   std::vector<std::vector<std::complex<double>>> spectra;
   for (int n : deg) spectra.push_back(half_line_eigenvalues(c, 0.0, n, st.map_scale));
   // Isolated: off the continuum s <= 0 (real), and present at the two finest degrees to agree_tol.
-  auto off_continuum = [](std::complex<double> s) { return s.real() > 0 || std::abs(s.imag()) > 1e-6 * std::abs(s); };
+  // (The discrete spectrum holds an exact s = 0, the surface value F(0): a floor keeps its round-off out.)
+  auto off_continuum = [](std::complex<double> s) {
+    return std::abs(s) > kZeroFloor && (s.real() > 0 || std::abs(s.imag()) > 1e-6 * std::abs(s));
+  };
   auto tol = [&](std::complex<double> s) { return st.agree_tol * std::max(std::abs(s), 1e-3); };
   const auto& fine = spectra.back();
   const auto& prev = spectra[spectra.size() - 2];
@@ -371,7 +375,7 @@ SurfaceLimitOnset surface_limit_onset(model::Physics ph, double theta_lo, double
     const auto c = surface_layer_coefficients(ph);
     const auto a = half_line_eigenvalues(c, 0.0, n1, st.map_scale), b = half_line_eigenvalues(c, 0.0, n2, st.map_scale);
     const auto s = b.front();
-    if (!(s.real() > 0) || std::abs(s.imag()) > 1e-6 * std::abs(s)) return double(NAN);
+    if (!(s.real() > kZeroFloor) || std::abs(s.imag()) > 1e-6 * std::abs(s)) return double(NAN);
     double best = INFINITY;
     for (const auto& q : a) best = std::min(best, std::abs(q - s));
     return best <= st.agree_tol * std::max(std::abs(s), 1e-3) ? s.real() : double(NAN);
