@@ -11,6 +11,7 @@
 #include "stripes/io/csv.hpp"
 #include "stripes/io/h5.hpp"
 #include "stripes/stability/onset.hpp"
+#include "stripes/stability/surface_limit.hpp"
 
 namespace stripes::apps {
 namespace {
@@ -61,6 +62,47 @@ struct Opts {
   Spectral spectral;
 };
 
+// The short-wave tail k → ∞ of model C's surface mode (stability/surface_limit.hpp, docs/model.md
+// §15): its neutral angle θ_∞, and the limit at the bracket's ends.
+struct Tail {
+  bool applies = false;
+  std::string why;  // when it does not apply or θ_∞ was not found
+  double theta_inf = NAN, lo = NAN, hi = NAN;  // [deg]
+  stability::SurfaceLimit at_lo, at_hi;
+};
+
+Tail short_wave_tail(const Problem& p, const stability::Onset& r, double theta_min) {
+  Tail t;
+  const double d = M_PI / 180.0;
+  if (p.physics.kind != model::Kind::compressible || p.physics.p_min > 0) {
+    t.why = "not model C with P0 = 0: the surface layer has no k^-1/2 limit";
+    return t;
+  }
+  t.applies = true;
+  try {
+    auto ph = p.physics;
+    ph.theta = r.lo * d;
+    t.at_lo = stability::surface_limit(stability::surface_layer_coefficients(ph));
+    ph.theta = r.hi * d;
+    t.at_hi = stability::surface_limit(stability::surface_layer_coefficients(ph));
+    // θ_∞ from the search's lowest angle to its highest (the capped end): the limit solver loses s₀
+    // within ~0.01° above θ_∞ (docs/model.md §15), so the bracket's own ends may show none.
+    double top = theta_min;
+    for (const auto& m : r.history) top = std::max(top, m.theta);
+    ph.theta = top * d;
+    if (stability::surface_limit(stability::surface_layer_coefficients(ph)).sign > 0) {
+      // 4e-4 deg: the step the extrapolation to s₀ = 0 was validated with (tests/stability/test_surface_limit.cpp).
+      const auto o = stability::surface_limit_onset(p.physics, theta_min * d, top * d, 4e-4 * d);
+      t.theta_inf = o.theta / d, t.lo = o.lo / d, t.hi = o.hi / d;
+    } else {
+      t.why = "no growing limit mode at " + std::to_string(top) + " deg, the search's highest angle";
+    }
+  } catch (const std::exception& e) {
+    t.why = e.what();
+  }
+  return t;
+}
+
 // The neutral curve θ_c(h): the whole search at each depth; a depth without an onset in the range
 // keeps NaN and its reason.
 struct NeutralPoint {
@@ -93,7 +135,7 @@ void write_points(io::H5File& f, const std::string& g, const std::vector<stabili
 
 void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, const AtAngle& c,
               const stability::Quantised& q, double theta_w, const stability::Branches& br, const stability::ModeLocation& where_c,
-              const stability::Oblique& ob, const std::vector<NeutralPoint>& neutral) {
+              const stability::Oblique& ob, const std::vector<NeutralPoint>& neutral, const Tail& tail) {
   io::H5File f(ctx.output_path, io::H5File::Mode::create);
   io::write_provenance(f, {ctx.command, ctx.case_file});
   std::vector<double> th, g, k, edge;
@@ -116,6 +158,15 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.write("/onset/curve/k", ky_of(r.at_c.points), "1/d", "wavenumbers evaluated at theta_c, ascending");
   f.attr("/onset", "theta_c", r.theta_c);
   f.attr("/onset", "certified", static_cast<long long>(r.certified));
+  if (tail.applies) {
+    // The k -> infinity tail (docs/model.md §15): NaN where no growing limit mode exists.
+    f.attr("/onset", "theta_inf", tail.theta_inf);
+    f.attr("/onset", "theta_inf_lo", tail.lo);
+    f.attr("/onset", "theta_inf_hi", tail.hi);
+    f.attr("/onset", "tail_sign_lo", static_cast<long long>(tail.at_lo.sign));
+    f.attr("/onset", "tail_sign_hi", static_cast<long long>(tail.at_hi.sign));
+    f.attr("/onset", "tail_s0_hi", tail.at_hi.s0.real());
+  }
   f.attr("/onset", "steady_flow_last", r.steady_last);
   f.attr("/onset", "steady_flow_end", r.steady_end);
   f.attr("/onset", "bracket_lo", r.lo);
@@ -223,7 +274,7 @@ int run(Context& ctx) {
     io::Options o(ctx.comm, "onset_", "Onset of longitudinal rolls (k_x = 0)");
     op.theta_min = o.real("-theta_min", "lower end of the angle range, expected stable [deg]", 25.0, io::in_open(0.0, 90.0));
     op.theta_max = o.real("-theta_max", "upper end of the angle range, expected unstable [deg]", 32.0, io::in_open(0.0, 90.0));
-    os.theta_tol = o.real("-theta_tol", "bracket width that stops the angle search [deg]", 0.01, io::positive());
+    os.theta_tol = o.real("-theta_tol", "bracket width that stops the angle search [deg]", 0.005, io::positive());
     os.k_min = o.real("-k_min", "smallest cross-slope wavenumber searched [1/d]", 0.1, io::wavenumber(1));
     os.k_max = o.real("-k_max", "largest cross-slope wavenumber searched [1/d]", 10.0, io::wavenumber(1));
     os.k_grid = static_cast<int>(o.integer("-k_num", "points of the coarse log k-grid at each angle", 9, io::int_in(1, 10000)));
@@ -266,6 +317,7 @@ int run(Context& ctx) {
     return std::shared_ptr<const stability::Dispersion>(h, h->d.get());
   };
   const stability::Onset r = stability::find_onset(at, op.theta_min, op.theta_max, os);
+  const Tail tail = short_wave_tail(p, r, op.theta_min);
   const auto at_c = at_angle(p, op.spectral, r.theta_c);  // its base state for the output
   // The width's modes are compared a little above θ_c; where no steady flow exists there (θ_c just
   // below the angle where tan θ reaches the top of μ(I)), at the bracket's unstable end instead.
@@ -320,6 +372,22 @@ int run(Context& ctx) {
   std::printf("bracket: [%.6f, %.6f] deg (width %.2e deg; tolerance %.2e): %s\n", r.lo, r.hi, r.hi - r.lo, os.theta_tol,
               r.certified ? "certified (every k stable at the lower end, a certified growing mode at the upper)"
                           : "ends certified, NOT narrowed to the tolerance (see the notes)");
+  if (tail.applies) {
+    std::printf("short-wave tail (k -> infinity, surface layer, docs/model.md 15): at %.6f deg %s; at %.6f deg %s\n", r.lo,
+                tail.at_lo.sign > 0 ? "GROWS" : tail.at_lo.sign < 0 ? "decays" : "no isolated limit mode", r.hi,
+                tail.at_hi.sign > 0 ? "grows" : tail.at_hi.sign < 0 ? "decays" : "no isolated limit mode");
+    if (std::isfinite(tail.theta_inf)) {
+      std::printf("theta_inf = %.6f deg (limit solver: no isolated mode at %.6f, s0 > 0 from %.6f, extrapolated to s0 = 0): "
+                  "above it every k beyond k* grows like s0 k^-1/2\n",
+                  tail.theta_inf, tail.lo, tail.hi);
+      if (tail.theta_inf < r.lo)
+        std::printf("neutral angle over all k: theta_inf = %.6f deg, approached as k -> infinity (k_c is not finite): the "
+                    "bracket below holds for k in [%g, %g] only\n",
+                    tail.theta_inf, os.k_min, os.k_max);
+    } else if (!tail.why.empty()) {
+      std::printf("theta_inf: none (%s)\n", tail.why.c_str());
+    }
+  }
   std::printf("verdict at theta_c: %s (max growth rate %.3e at k = %.6g)\n", stability::verdict_name(r.at_c.verdict).c_str(),
               r.at_c.growth, r.at_c.k);
   std::printf("k_c = %.6g 1/d (argmax of Re sigma at theta_c; within %.1e of the max for k in %s%.6g, %.6g%s)%s\n", r.k_c,
@@ -387,7 +455,7 @@ int run(Context& ctx) {
       std::printf("neutral: h = %g d, no theta_c: %s\n", n.depth, n.why.c_str());
   }
 
-  write_h5(ctx, op, r, *at_c, q, theta_w, br, where_c, ob, neutral);
+  write_h5(ctx, op, r, *at_c, q, theta_w, br, where_c, ob, neutral, tail);
   if (!ctx.csv_path.empty()) {
     io::Csv csv(ctx.csv_path, {"theta", "max_growth_rate", "k_max", "at_edge", "verdict"});
     for (const auto& m : r.history) csv.row({m.theta, m.growth, m.k, m.at_edge ? 1.0 : 0.0}, {stability::verdict_name(m.verdict)});

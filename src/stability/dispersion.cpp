@@ -193,9 +193,20 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   // Where the local criterion does not say well-posed: the short-wave test of the full problem
   // in this direction (short_wave_growth).
   if (!grows && crit != Criterion::well_posed) grows = short_wave_growth(kx, ky);
-  if (grows) {
-    p.verdict = crit != Criterion::well_posed ? Verdict::ill_posed : Verdict::unresolved;
-    p.reason = crit != Criterion::well_posed ? Reason::none : Reason::grows_with_resolution;
+  judge(p, dec, sp, crit, grows);
+  return p;
+}
+
+void judge(Point& p, const Decision& dec, const Spectrum& sp, Criterion crit, bool grows) {
+  if (grows && crit != Criterion::well_posed) {
+    p.verdict = Verdict::ill_posed;
+    p.reason = Reason::none;
+    p.physical = p.converged = false;
+  } else if (grows && dec.sign == 0) {
+    // Growth with the resolution, the frozen analysis well-posed, and no certified sign: nothing
+    // converged to report. (A certified eigenvalue is not growth with the resolution: its sign stands.)
+    p.verdict = Verdict::unresolved;
+    p.reason = Reason::grows_with_resolution;
     p.physical = p.converged = false;
   } else if (crit == Criterion::ill_posed) {
     // The short waves of this direction grow without bound by the frozen analysis, but the column
@@ -206,11 +217,10 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   } else {
     p.verdict = dec.verdict;
     p.sign = dec.sign;
-    if (dec.reason == Reason::unstable_continuum && lead < 0) p.sigma = {sp.band.re_max, 0.0}, p.error = NAN;
+    if (dec.reason == Reason::unstable_continuum && dec.report < 0) p.sigma = {sp.band.re_max, 0.0}, p.error = NAN;
     // A level that could not be built explains an unresolved point; a decided one keeps its reason.
     if (!(p.reason == Reason::no_level && dec.verdict == Verdict::unresolved)) p.reason = dec.reason;
   }
-  return p;
 }
 
 double Dispersion::rightmost_finite(int level, double kx, double ky) const {

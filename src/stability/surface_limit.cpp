@@ -299,7 +299,10 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
     if (!off_continuum(s)) continue;
     double best = INFINITY;
     for (const auto& q : prev) best = std::min(best, std::abs(s - q));
-    if (best < tol(s) && (s.imag() >= 0)) r.isolated.push_back(s);
+    // Converged to agree_tol, or moving by less than a tenth of its size: its sign is certain (the
+    // same rule as the column's verdicts, dispersion.hpp; near θ_∞ s₀ ~ 1e-4 converges to ~1e-8
+    // only, far from 1e-9).
+    if ((best < tol(s) || 10 * best < std::abs(s)) && (s.imag() >= 0)) r.isolated.push_back(s);
   }
   if (r.isolated.empty()) {
     r.sign = 0;
@@ -345,13 +348,15 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
     worst = std::max(worst, dev);
     if (!(dev < 0.25 * a0) || ((sj.real() > 0) != (r.s0.real() > 0))) expansion_ok = false;
   }
-  const bool converged = r.s0_error <= tol(r.s0);
+  // The certificate is about the sign: s₀'s movement between the two finest degrees, times the
+  // safety factor 10, must not reach 0 (its digits are reported as s0_error).
+  const bool converged = r.s0_error <= tol(r.s0) || 10 * r.s0_error < std::abs(r.s0.real());
   std::ostringstream os;
   os.precision(6);
   os << "s0 = " << r.s0.real() << (r.s0.imag() != 0 ? " (complex)" : "") << " +- " << r.s0_error << ", s1 = " << r.s1
      << ", k* = " << r.k_star << " (largest |s - s0 - s1/k^2| on k*, 2k*, 4k*, 8k*: " << worst << ")";
   if (!converged)
-    r.reason = "not certified: s0 not converged to agree_tol; " + os.str();
+    r.reason = "not certified: the sign of s0 is not certain (it moves by more than a tenth of itself); " + os.str();
   else if (!expansion_ok)
     r.reason = "not certified: the two-term expansion fails between k* and 8k*; " + os.str();
   else {
@@ -378,7 +383,7 @@ SurfaceLimitOnset surface_limit_onset(model::Physics ph, double theta_lo, double
     if (!(s.real() > kZeroFloor) || std::abs(s.imag()) > 1e-6 * std::abs(s)) return double(NAN);
     double best = INFINITY;
     for (const auto& q : a) best = std::min(best, std::abs(q - s));
-    return best <= st.agree_tol * std::max(std::abs(s), 1e-3) ? s.real() : double(NAN);
+    return best <= st.agree_tol * std::max(std::abs(s), 1e-3) || 10 * best < s.real() ? s.real() : double(NAN);
   };
   SurfaceLimitOnset o;
   double lo = theta_lo, hi = theta_hi, s_hi = s0_at(hi);

@@ -239,7 +239,10 @@ TEST(Cli, OnsetRefusesARangeWithoutOnset) {
 
 TEST(Cli, OnsetPrintsItsHeadlines) {
   const std::string out = tmpdir() + "/onset.h5";
-  const Out o = run("onset " + dense_c + " -onset_theta_min 29.5 -onset_theta_max 30.5 -onset_theta_tol 0.05 -onset_k_num 5"
+  // The full ladder (signs only) on the stripe mode's band near its onset, where every angle is decided.
+  const std::string dense_full = jop + " -rheology_phi_max 0.65 -rheology_phi_slope 0.3 -rheology_mu_b 0 -flow_depth 20"
+                                       " -onset_k_min 0.6 -onset_k_max 1.2";
+  const Out o = run("onset " + dense_full + " -onset_theta_min 29.5 -onset_theta_max 30.0 -onset_theta_tol 0.05 -onset_k_num 3"
                     " -onset_k_rtol 1e-2 -onset_flat_steps 2 -onset_width_span 1 -onset_branch_angles 3 -onset_branch_k_num 5"
                     " -onset_branch_steps 1 -onset_oblique_kx 0.2 -output " + out);
   ASSERT_EQ(o.rc, 0) << o.text;
@@ -251,6 +254,11 @@ TEST(Cli, OnsetPrintsItsHeadlines) {
   EXPECT_LE(hi - lo, 0.05 + 1e-6);
   EXPECT_GE(theta_c, lo - 1e-6);
   EXPECT_LE(theta_c, hi + 1e-6);
+  EXPECT_NE(o.text.find("): certified (every k stable at the lower end"), std::string::npos) << o.text;
+  // The short-wave tail's own neutral angle (docs/model.md §15), the lowest of the surface mode's
+  // neutral curve, lies below this k-range's unstable end.
+  ASSERT_TRUE(std::regex_search(o.text, m, std::regex(R"(\ntheta_inf = ([0-9.]+) deg)"))) << o.text;
+  EXPECT_LT(std::stod(m[1]), hi);
   ASSERT_TRUE(std::regex_search(o.text, m, std::regex(R"(\nk_c = ([0-9.eE+-]+) 1/d)"))) << o.text;
   const double k_c = std::stod(m[1]);
   ASSERT_TRUE(std::regex_search(o.text, m, std::regex(R"(\nlambda_c/h = ([0-9.eE+-]+))"))) << o.text;
@@ -265,6 +273,8 @@ TEST(Cli, OnsetPrintsItsHeadlines) {
   EXPECT_FALSE(f.read_attr_string("/", "git_revision").empty());
   EXPECT_NE(f.read_attr_string("/", "options").find("-onset_theta_min 29.5"), std::string::npos);
   EXPECT_NEAR(f.read_attr_double("/onset", "theta_c"), theta_c, 1e-5);
+  EXPECT_EQ(f.read_attr_integer("/onset", "certified"), 1);
+  EXPECT_LT(f.read_attr_double("/onset", "theta_inf"), hi);
   EXPECT_GE(f.read_doubles("/onset/theta").size(), 3u);
   EXPECT_FALSE(f.read_doubles("/onset/curve/k").empty());
 }

@@ -207,3 +207,66 @@ TEST(Aitken, LimitOfGeometricSequences) {
 
 }  // namespace
 }  // namespace stripes
+
+namespace stripes {
+namespace {
+
+TEST(Judge, IllPosednessEvidenceAgainstTheSpectrumsDecision) {
+  const stability::ClassifySettings cs;
+  const stability::Band none;
+  // A certified growing mode at +0.05 (model I, no band).
+  const auto sp = stability::classify(finite({0.05, -1.0}), finite({0.05 + 1e-10, -1.0 + 1e-10}), none, cs);
+  const auto dec = stability::decide(sp, stability::DispersionSettings{});
+  ASSERT_EQ(dec.sign, +1);
+  auto point = [&] {
+    stability::Point p;
+    p.sigma = sp.eig[dec.report].sigma, p.physical = p.converged = true;
+    return p;
+  };
+  using stability::Criterion;
+  {  // growth with the resolution, the frozen analysis ill-posed: ill-posed, no growth rate
+    auto p = point();
+    stability::judge(p, dec, sp, Criterion::ill_posed, true);
+    EXPECT_EQ(p.verdict, Verdict::ill_posed);
+    EXPECT_TRUE(std::isnan(stability::reported_sigma(p).real()));
+  }
+  {  // the same growth, criterion unknown: ill-posed too (it is not shown well-posed)
+    auto p = point();
+    stability::judge(p, dec, sp, Criterion::unknown, true);
+    EXPECT_EQ(p.verdict, Verdict::ill_posed);
+  }
+  {  // growth, well-posed criterion, but a certified eigenvalue: its sign stands
+    auto p = point();
+    stability::judge(p, dec, sp, Criterion::well_posed, true);
+    EXPECT_EQ(p.verdict, Verdict::unstable);
+    EXPECT_EQ(p.sign, +1);
+  }
+  {  // growth, well-posed criterion, no certified sign: reason 2
+    const auto sp2 = stability::classify(finite({0.3, -1.0}), finite({0.2, -1.0 + 1e-10}), none, cs);
+    const auto dec2 = stability::decide(sp2, stability::DispersionSettings{});
+    ASSERT_EQ(dec2.sign, 0);
+    stability::Point p;
+    stability::judge(p, dec2, sp2, Criterion::well_posed, true);
+    EXPECT_EQ(p.verdict, Verdict::unresolved);
+    EXPECT_EQ(p.reason, Reason::grows_with_resolution);
+  }
+  {  // frozen analysis ill-posed, no growth shown: reason 7, whatever the spectrum says
+    auto p = point();
+    stability::judge(p, dec, sp, Criterion::ill_posed, false);
+    EXPECT_EQ(p.verdict, Verdict::unresolved);
+    EXPECT_EQ(p.reason, Reason::frozen_only);
+    EXPECT_FALSE(p.physical);
+  }
+  {  // a level that could not be built keeps reason 3 on an undecided point
+    const auto sp3 = stability::classify(finite({1e-4, -1.0}), finite({1.5e-4, -1.0 + 1e-10}), none, cs);
+    const auto dec3 = stability::decide(sp3, stability::DispersionSettings{});
+    stability::Point p;
+    p.reason = Reason::no_level;
+    stability::judge(p, dec3, sp3, Criterion::well_posed, false);
+    EXPECT_EQ(p.verdict, Verdict::unresolved);
+    EXPECT_EQ(p.reason, Reason::no_level);
+  }
+}
+
+}  // namespace
+}  // namespace stripes

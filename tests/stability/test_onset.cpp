@@ -34,21 +34,29 @@ stability::OnsetSettings small() {
   return s;
 }
 
-// Unstable when a converged mode grows at any k of the grid (the search's convention: the
-// physical mode decides).
-bool grid_unstable(double theta, const std::vector<double>& ks) {
-  auto v = test::verdicts(test::dense_c(theta), kDegrees);
-  for (double k : ks)
-    if (v.d->at(0.0, k).verdict == Verdict::unstable) return true;
-  return false;
+
+// The full default ladder (to 134) with signs only, as `stripes onset` runs it, on k in [0.6, 1.2]
+// (the stripe mode's band near its onset): every angle there is decided.
+stability::DispersionAt certified_at() {
+  return [](double theta_deg) {
+    auto v = std::make_shared<test::Verdicts>(
+        test::verdicts(test::dense_c(theta_deg), stability::degree_ladder(32, 25, 140)));
+    auto st = v->settings;
+    st.climb_for_digits = false;
+    v->d = std::make_unique<stability::Dispersion>(*v->ladder, st);
+    return std::shared_ptr<const stability::Dispersion>(v, v->d.get());
+  };
 }
 
 TEST(Onset, AgreesWithABisectionOnAFixedGrid) {
-  const auto s = small();
-  const auto r = stability::find_onset(dense_c_at(), 29.0, 30.5, s);
+  auto s = small();
+  s.k_min = 0.6, s.k_max = 1.2, s.k_grid = 3;
+  const auto at = certified_at();
+  const auto r = stability::find_onset(at, 29.5, 30.0, s);
   std::printf("theta_c = %.5f deg, bracket [%.5f, %.5f], k_c = %.5f in [%.5f, %.5f], %zu angles\n", r.theta_c, r.lo, r.hi,
               r.k_c, r.k_lo, r.k_hi, r.history.size());
   for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
+  EXPECT_TRUE(r.certified);
   EXPECT_LE(r.hi - r.lo, s.theta_tol);
   EXPECT_GE(r.theta_c, r.lo);
   EXPECT_LE(r.theta_c, r.hi);
@@ -59,13 +67,19 @@ TEST(Onset, AgreesWithABisectionOnAFixedGrid) {
   EXPECT_GE(r.k_hi, r.k_c);
 
   // Independent: plain bisection on the verdict over a fixed grid that is not the search's.
-  const std::vector<double> ks{0.15, 0.6, 0.8, 1.0, 1.25, 1.6};
-  double a = 29.0, b = 30.5;
-  ASSERT_FALSE(grid_unstable(a, ks));
-  ASSERT_TRUE(grid_unstable(b, ks));
+  const std::vector<double> ks{0.6, 0.75, 0.9, 1.05, 1.2};
+  auto unstable = [&](double theta) {
+    const auto d = at(theta);
+    for (double k : ks)
+      if (d->at(0.0, k).verdict == Verdict::unstable) return true;
+    return false;
+  };
+  double a = 29.5, b = 30.0;
+  ASSERT_FALSE(unstable(a));
+  ASSERT_TRUE(unstable(b));
   while (b - a > s.theta_tol) {
     const double m = (a + b) / 2;
-    (grid_unstable(m, ks) ? b : a) = m;
+    (unstable(m) ? b : a) = m;
   }
   std::printf("grid bisection: [%.5f, %.5f] deg\n", a, b);
   // The two brackets are each theta_tol wide; the grids sample k differently, so the first

@@ -106,6 +106,12 @@ struct Decision {
   bool done = false;
 };
 Decision decide(const Spectrum& sp, const DispersionSettings& s);
+// The point's verdict from that decision (p carries its candidate, and reason no_level when a level
+// could not be built) and the ill-posedness evidence: the frozen-coefficient criterion of the
+// direction and whether the rightmost eigenvalue grows with the resolution (and with |k|). Growth
+// with ill-posed (or unknown) criterion: ill-posed; growth, well-posed criterion, no certified sign:
+// unresolved (reason 2); an ill-posed criterion without growth: unresolved (reason 7).
+void judge(Point& p, const Decision& dec, const Spectrum& sp, Criterion crit, bool grows);
 
 // The σ a result reports as p's growth rate and frequency (tables, CSV, HDF5): the physical
 // eigenvalue where the verdict is stable or unstable (its accuracy is p.error; p.converged says
