@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "stripes/stability/shortwave.hpp"
+#include "stripes/stability/surface_limit.hpp"
 
 namespace stripes::stability {
 
@@ -32,6 +33,8 @@ std::string reason_text(Reason r) {
       return "the frozen-coefficient analysis says ill-posed in this direction, the column problem shows no growth at the degrees tried";
     case Reason::stable_unconverged:
       return "the leading candidate's digits are not converged, but it and everything right of -margin lie further left of Re sigma = 0 than sign_factor x their error allows to cross";
+    case Reason::tail_grows:
+      return "the column shows no growth, but the short-wave limit predicts growth at this k (the mode sits on the continuum's edge)";
     case Reason::unexplained_right:
       return "a certified growing mode, but an unresolved eigenvalue lies right of it: the growth rate is a lower bound";
   }
@@ -194,7 +197,35 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   // in this direction (short_wave_growth).
   if (!grows && crit != Criterion::well_posed) grows = short_wave_growth(kx, ky);
   judge(p, dec, sp, crit, grows);
+  if (p.verdict == Verdict::stable && kx == 0.0) {
+    const double pred = tail_prediction(std::abs(ky));
+    if (pred > 0) {
+      p.verdict = Verdict::unresolved;
+      p.reason = Reason::tail_grows;
+      p.sign = 0;
+    }
+  }
   return p;
+}
+
+double Dispersion::tail_prediction(double k) const {
+  if (!tail_done_) {
+    tail_done_ = true;
+    const Level& lv = ladder_.level(1);
+    const auto& ph = lv.model->physics();
+    if (ph.kind == model::Kind::compressible && !(ph.p_min > 0)) {
+      try {
+        const SurfaceLimit t = surface_limit(*lv.model, lv.q0);
+        if (t.sign > 0 && t.s0.imag() == 0.0 && 10 * t.s0_error < t.s0.real()) tail_s0_ = t.s0.real(), tail_s1_ = t.s1;
+      } catch (const std::exception&) {
+        // the limit does not apply (a non-uniform base state): no prediction
+      }
+    }
+  }
+  if (!std::isfinite(tail_s0_) || !(k > 0)) return NAN;
+  const double k_min = std::isfinite(tail_s1_) && tail_s1_ < 0 ? 2 * std::sqrt(-tail_s1_ / tail_s0_) : 0.0;
+  if (k < k_min) return NAN;
+  return (tail_s0_ + (std::isfinite(tail_s1_) ? tail_s1_ : 0.0) / (k * k)) / std::sqrt(k);
 }
 
 void judge(Point& p, const Decision& dec, const Spectrum& sp, Criterion crit, bool grows) {

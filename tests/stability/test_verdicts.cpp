@@ -327,6 +327,34 @@ TEST(Verdicts, ReasonsThatComeFromTheLadder) {
     EXPECT_NEAR(q.sigma.real(), 1.00651e-3, 5e-8);  // the independent solver's value (issue 17)
     EXPECT_LT(q.error, 1e-6);
   }
+  // tail_grows: 0.0008° above θ_∞ = 29.7634° the limit predicts σ ≈ +1e-5 at k ≈ 9.5, where the
+  // column's stripe mode sits on the continuum's edge and nothing separates them: not `stable`.
+  {
+    auto v = test::verdicts(test::dense_c(29.7642), stability::degree_ladder(32, 25, 140));
+    const double pred = v.d->tail_prediction(9.486833);
+    EXPECT_GT(pred, 0.0);
+    EXPECT_LT(pred, 1e-4);
+    const auto p = v.d->at(0.0, 9.486833);
+    EXPECT_EQ(p.verdict, Verdict::unresolved);
+    EXPECT_EQ(p.reason, stability::Reason::tail_grows);
+    // Below θ_∞ the limit has no growing mode and predicts nothing.
+    auto w = test::verdicts(test::dense_c(29.75), {25, 32});
+    EXPECT_TRUE(std::isnan(w.d->tail_prediction(9.486833)));
+  }
+}
+
+TEST(Verdicts, TheShortWaveLimitAgreesWithTheColumn) {
+  // Two methods for σ(k) at 29.9°, k = 10 and 30: the column's certified growth rate and the
+  // half-line limit's two-term prediction k^-1/2 (s₀ + s₁ k^-2) (docs/model.md §15); they differ by
+  // the O(k^-4) remainder and the column's round-off (~1e-5 relative).
+  auto v = test::verdicts(test::dense_c(29.9), stability::degree_ladder(32, 25, 140));
+  for (double k : {10.0, 30.0}) {
+    const auto p = v.d->at(0.0, k);
+    const double pred = v.d->tail_prediction(k);
+    std::printf("29.9 deg, k = %g: column %.9e +- %.1e, limit %.9e\n", k, p.sigma.real(), p.error, pred);
+    EXPECT_EQ(p.verdict, Verdict::unstable);
+    EXPECT_NEAR(p.sigma.real(), pred, 1e-4 * pred);
+  }
 }
 
 }  // namespace

@@ -44,6 +44,7 @@ enum class Reason {
   stable_unconverged = 6,     // stable although the candidate is not converged (stable_margin)
   frozen_only = 7,            // the frozen analysis says ill-posed; the column problem shows no growth
   unexplained_right = 8,      // unstable, but an unresolved eigenvalue lies right of the reported mode
+  tail_grows = 9,             // the column says stable, the short-wave limit predicts growth at this k
 };
 std::string reason_text(Reason r);
 
@@ -144,6 +145,12 @@ class Dispersion : public PointSource {
   // The frozen-coefficient criterion in the direction of (kx, ky) about the main level's base
   // state (cached per direction).
   Criterion local_criterion(double kx, double ky) const;
+  // The short-wave limit's prediction of Re σ at k_x = 0, k (model C, P₀ = 0, docs/model.md §15):
+  // k^-1/2 (s₀ + s₁ k^-2) where the limit has a growing isolated eigenvalue s₀ with a certain sign and
+  // k is beyond the two-term expansion's own root (k > 2 sqrt(|s₁|/s₀)); NaN otherwise. A `stable`
+  // verdict there would contradict it: near θ_∞ the stripe mode sits on the continuum's edge (σ ≈ 0),
+  // where no rule on the discrete spectrum separates them, and the point is `unresolved` (reason 9).
+  double tail_prediction(double k) const;
   const DispersionSettings& settings() const { return s_; }
   const Ladder& ladder() const { return ladder_; }
 
@@ -164,6 +171,8 @@ class Dispersion : public PointSource {
   DispersionSettings s_;
   mutable std::vector<std::tuple<double, double, bool>> short_wave_cache_;
   mutable std::vector<std::tuple<double, double, Criterion>> criterion_cache_;
+  mutable bool tail_done_ = false;
+  mutable double tail_s0_ = NAN, tail_s1_ = NAN;
 };
 
 }  // namespace stripes::stability
