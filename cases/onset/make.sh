@@ -5,6 +5,9 @@
 # prediction (prediction.csv, written by prediction.py from the results and the refusals). Cost: 3.6 CPU minutes in all (one core,
 # 2026-12-16; 7.7 min wall on the shared 2-core machine).
 # The surface-regularisation runs (jop_pmin*.h5) add 21 CPU minutes (2026-12-16, same machine, 43 min wall).
+# 2026-12-20 (issue 17, certified verdicts, ladder to 134): jop_h20, jop_mub1 and jop_slope02 regenerated with
+# the lines below (411, 99 and 112 s wall, two jobs on the 2-core machine), and prediction.csv; the P_0,
+# neutral-curve, model I and striped-state files were not rerun (they are the 2026-12-16 code's).
 # Usage: cases/onset/make.sh [path/to/stripes]   (from the repository root)
 set -e
 BIN=${1:-build/bin/stripes}
