@@ -227,10 +227,41 @@ Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const Ons
         m_hi = mp, d_hi = last;
       }
       if (sm != Side::stable && !(sp == Side::unstable || sp == Side::ill_posed)) {
-        // Nothing certifies either side of t: the bracket stays as it is, certified at both ends.
-        o.certified = false;
-        o.notes.push_back("the bracket could not be narrowed below " + fmt(hi - lo, "%.2e") + " deg: " + undecided_words(m) +
-                          "; likewise at " + fmt(tm, "%.6f") + " and " + fmt(tp, "%.6f") + " deg");
+        // Nothing certifies either side of t: an undecided zone. Its edges are found by bisection
+        // from the certified ends (stable below, unstable above), so the bracket hugs the zone; it is
+        // certified at both ends but not narrowed to the tolerance.
+        double a = lo, b = tm;
+        while (b - a > s.theta_tol / 2) {
+          const double mid = (a + b) / 2;
+          const KMax mb = eval(mid);
+          const Side sb = side(mb);
+          if (sb == Side::stable) {
+            a = mid, lo = mid, gl = mb.growth;
+          } else if (sb == Side::unstable || sb == Side::ill_posed) {
+            b = mid, hi = mid, gh = mb.growth, shi = sb, ill_k = mb.ill_posed_k, m_hi = mb, d_hi = last;
+          } else {
+            b = mid;
+          }
+        }
+        a = std::max(tp, lo), b = hi;
+        while (b - a > s.theta_tol / 2) {
+          const double mid = (a + b) / 2;
+          const KMax mb = eval(mid);
+          const Side sb = side(mb);
+          if (sb == Side::unstable || sb == Side::ill_posed) {
+            b = mid, hi = mid, gh = mb.growth, shi = sb, ill_k = mb.ill_posed_k, m_hi = mb, d_hi = last;
+          } else if (sb == Side::stable) {
+            a = mid, lo = mid, gl = mb.growth;
+          } else {
+            a = mid;
+          }
+        }
+        if (hi - lo > s.theta_tol) {
+          o.certified = false;
+          o.notes.push_back("the bracket could not be narrowed below " + fmt(hi - lo, "%.2e") + " deg: " + undecided_words(m) +
+                            "; likewise at " + fmt(tm, "%.6f") + " and " + fmt(tp, "%.6f") +
+                            " deg, and the bracket's ends were moved to the edges of that undecided zone");
+        }
         break;
       }
       kept = 0;

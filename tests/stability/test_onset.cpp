@@ -360,6 +360,9 @@ TEST(Onset, AnUndecidedAngleStopsTheNarrowingAndSaysSo) {
   EXPECT_LE(r.lo, theta0);
   EXPECT_GE(r.hi, theta0);
   EXPECT_GT(r.hi - r.lo, s.theta_tol);
+  // The ends hug the undecided zone |θ − θ0| <= 10 × 2e-4 / 0.05 = 0.04° to within the tolerance.
+  EXPECT_GE(r.lo, theta0 - 0.04 - s.theta_tol);
+  EXPECT_LE(r.hi, theta0 + 0.04 + s.theta_tol);
   bool said = false;
   for (const auto& n : r.notes) said = said || n.find("could not be narrowed") != std::string::npos;
   EXPECT_TRUE(said);
