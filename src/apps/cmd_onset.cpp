@@ -384,6 +384,13 @@ int run(Context& ctx) {
         std::printf("neutral angle over all k: theta_inf = %.6f deg, approached as k -> infinity (k_c is not finite): the "
                     "bracket below holds for k in [%g, %g] only\n",
                     tail.theta_inf, os.k_min, os.k_max);
+      else if (tail.at_lo.sign == 0 && r.lo < tail.hi && tail.hi < r.hi)
+        // Stable at lo for every k of the range with no growing limit mode, and the limit's s₀ > 0 (a
+        // growing tail) from tail.hi: the neutral angle over all k lies between, approached as k -> inf.
+        std::printf("neutral angle over all k: [%.6f, %.6f] deg (width %.2e; every k in [%g, %g] stable and no growing "
+                    "limit mode at the lower end, a growing short-wave tail at the upper), at theta_inf = %.6f deg, "
+                    "approached as k -> infinity (k_c is not finite)\n",
+                    r.lo, tail.hi, tail.hi - r.lo, os.k_min, os.k_max, tail.theta_inf);
     } else if (!tail.why.empty()) {
       std::printf("theta_inf: none (%s)\n", tail.why.c_str());
     }
