@@ -40,10 +40,9 @@ void equilibrate_rows(M& a, M& b) {
   }
 }
 
-// Finite eigenvalues only: |β| must not be negligible against |α| and the matrix scale.
-bool finite(cplx alpha, double beta_abs, double bnorm) {
-  return beta_abs > 1e-12 * bnorm && std::isfinite(std::abs(alpha / beta_abs));
-}
+// Finite eigenvalues only: |β| must not be negligible against the scale of the equilibrated B
+// (every entry <= 1, the largest of a row that has one = 1).
+bool finite(cplx alpha, double beta_abs) { return beta_abs > 1e-12 && std::isfinite(std::abs(alpha / beta_abs)); }
 }  // namespace
 
 std::vector<Eigenpair> solve_dense_qz(const Operators& op, bool vectors) {
@@ -54,7 +53,6 @@ std::vector<Eigenpair> solve_dense_qz(const Operators& op, bool vectors) {
   if (op.real) {
     Eigen::MatrixXd a = op.A.real(), b = op.B.real(), vr(n, vectors ? n : 1);
     equilibrate_rows(a, b);
-    const double bnorm = std::max(1.0, b.cwiseAbs().maxCoeff());
     Eigen::VectorXd ar(n), ai(n), be(n);
     int lwork = -1;
     double wq;
@@ -67,7 +65,7 @@ std::vector<Eigenpair> solve_dense_qz(const Operators& op, bool vectors) {
     if (info != 0) throw std::runtime_error("dggev failed, info = " + std::to_string(info));
     for (int j = 0; j < n; ++j) {
       const cplx alpha(ar(j), ai(j));
-      if (!finite(alpha, std::abs(be(j)), bnorm)) continue;
+      if (!finite(alpha, std::abs(be(j)))) continue;
       Eigenpair e;
       e.sigma = alpha / be(j);
       if (vectors) {
@@ -88,7 +86,6 @@ std::vector<Eigenpair> solve_dense_qz(const Operators& op, bool vectors) {
   } else {
     Eigen::MatrixXcd a = op.A, b = op.B, vr(n, vectors ? n : 1);
     equilibrate_rows(a, b);
-    const double bnorm = std::max(1.0, b.cwiseAbs().maxCoeff());
     Eigen::VectorXcd al(n), be(n);
     std::vector<double> rwork(8 * n);
     int lwork = -1;
@@ -101,7 +98,7 @@ std::vector<Eigenpair> solve_dense_qz(const Operators& op, bool vectors) {
            &lwork, rwork.data(), &info);
     if (info != 0) throw std::runtime_error("zggev failed, info = " + std::to_string(info));
     for (int j = 0; j < n; ++j) {
-      if (!finite(al(j), std::abs(be(j)), bnorm)) continue;
+      if (!finite(al(j), std::abs(be(j)))) continue;
       Eigenpair e;
       e.sigma = al(j) / be(j);
       if (vectors) {

@@ -215,8 +215,10 @@ double Dispersion::tail_prediction(double k) const {
     const auto& ph = lv.model->physics();
     if (ph.kind == model::Kind::compressible && !(ph.p_min > 0)) {
       try {
-        const SurfaceLimit t = surface_limit(*lv.model, lv.q0);
-        if (t.sign > 0 && t.s0.imag() == 0.0 && 10 * t.s0_error < t.s0.real()) tail_s0_ = t.s0.real(), tail_s1_ = t.s1;
+        SurfaceLimitSettings ls;
+        ls.sign_factor = s_.sign_factor;
+        const SurfaceLimit t = surface_limit(*lv.model, lv.q0, ls);
+        if (t.sign > 0 && t.s0.imag() == 0.0 && s_.sign_factor * t.s0_error < t.s0.real()) tail_s0_ = t.s0.real(), tail_s1_ = t.s1;
       } catch (const std::exception&) {
         // the limit does not apply (a non-uniform base state): no prediction
       }

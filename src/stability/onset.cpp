@@ -122,10 +122,9 @@ FlatRange flat_range(const PointSource& d, const KMax& m, const OnsetSettings& s
 Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const OnsetSettings& s) {
   if (!(theta_lo < theta_hi)) throw io::InputError("onset: the angle range [" + fmt(theta_lo) + ", " + fmt(theta_hi) + "] is empty");
   Onset o;
-  std::shared_ptr<const PointSource> last, last_hi;
+  std::shared_ptr<const PointSource> last;
   auto eval = [&](double th) -> KMax {  // a copy: history grows
     last = at(th);
-    if (!last_hi) last_hi = last;
     o.history.push_back(max_growth(*last, th, s));
     return o.history.back();
   };
@@ -198,8 +197,9 @@ Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const Ons
     throw io::NoSolution("onset: the unstable end cannot be certified: " + undecided_words(mhi));
   Side shi = shi0;
   double gh = mhi.growth, ill_k = mhi.ill_posed_k;
-  KMax m_hi = mhi;  // the unstable end, with its dispersion
-  std::shared_ptr<const PointSource> d_hi = last_hi;
+  auto unstable_side = [](Side x) { return x == Side::unstable || x == Side::ill_posed; };
+  auto take_lo = [&](double t, const KMax& m) { lo = t, gl = m.growth; };
+  auto take_hi = [&](double t, const KMax& m, Side x) { hi = t, gh = m.growth, shi = x, ill_k = m.ill_posed_k; };
 
   // Illinois false position on g(θ) while both ends carry a growth rate of the right sign,
   // bisection on the verdict otherwise. wl, wh: the Illinois weights of a retained end.
@@ -210,8 +210,8 @@ Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const Ons
     double t = secant ? hi - wh * gh * (hi - lo) / (wh * gh - wl * gl) : (lo + hi) / 2;
     // A step of at least tol/2 from either end: the bracket then closes to tol next time.
     t = std::clamp(t, lo + s.theta_tol / 2, hi - s.theta_tol / 2);
-    KMax m = eval(t);
-    Side st = side(m);
+    const KMax m = eval(t);
+    const Side st = side(m);
     if (st == Side::undecided) {
       // t lies where no sign is certain (at the neutral angle itself the growth rate is 0 within its
       // error): try half a tolerance either side; what certifies narrows the bracket.
@@ -219,43 +219,30 @@ Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const Ons
                    tp = std::min(hi - s.theta_tol / 4, t + s.theta_tol / 2);
       const KMax mm = eval(tm);
       const Side sm = side(mm);
-      if (sm == Side::stable) lo = tm, gl = mm.growth, wl = 1;
+      if (sm == Side::stable) take_lo(tm, mm), wl = 1;
       const KMax mp = eval(tp);
       const Side sp = side(mp);
-      if (sp == Side::unstable || sp == Side::ill_posed) {
-        hi = tp, gh = mp.growth, shi = sp, ill_k = mp.ill_posed_k, wh = 1;
-        m_hi = mp, d_hi = last;
-      }
-      if (sm != Side::stable && !(sp == Side::unstable || sp == Side::ill_posed)) {
+      if (unstable_side(sp)) take_hi(tp, mp, sp), wh = 1;
+      if (sm != Side::stable && !unstable_side(sp)) {
         // Nothing certifies either side of t: an undecided zone. Its edges are found by bisection
         // from the certified ends (stable below, unstable above), so the bracket hugs the zone; it is
-        // certified at both ends but not narrowed to the tolerance.
-        double a = lo, b = tm;
-        while (b - a > s.theta_tol / 2) {
-          const double mid = (a + b) / 2;
-          const KMax mb = eval(mid);
-          const Side sb = side(mb);
-          if (sb == Side::stable) {
-            a = mid, lo = mid, gl = mb.growth;
-          } else if (sb == Side::unstable || sb == Side::ill_posed) {
-            b = mid, hi = mid, gh = mb.growth, shi = sb, ill_k = mb.ill_posed_k, m_hi = mb, d_hi = last;
-          } else {
-            b = mid;
+        // certified at both ends but not narrowed to the tolerance. An undecided midpoint moves the
+        // end on the zone's side: b on the lower edge, a on the upper.
+        auto edge = [&](double a, double b, bool lower) {
+          while (b - a > s.theta_tol / 2) {
+            const double mid = (a + b) / 2;
+            const KMax mb = eval(mid);
+            const Side sb = side(mb);
+            if (sb == Side::stable)
+              a = mid, take_lo(mid, mb);
+            else if (unstable_side(sb))
+              b = mid, take_hi(mid, mb, sb);
+            else
+              (lower ? b : a) = mid;
           }
-        }
-        a = std::max(tp, lo), b = hi;
-        while (b - a > s.theta_tol / 2) {
-          const double mid = (a + b) / 2;
-          const KMax mb = eval(mid);
-          const Side sb = side(mb);
-          if (sb == Side::unstable || sb == Side::ill_posed) {
-            b = mid, hi = mid, gh = mb.growth, shi = sb, ill_k = mb.ill_posed_k, m_hi = mb, d_hi = last;
-          } else if (sb == Side::stable) {
-            a = mid, lo = mid, gl = mb.growth;
-          } else {
-            a = mid;
-          }
-        }
+        };
+        edge(lo, tm, true);
+        edge(std::max(tp, lo), hi, false);
         if (hi - lo > s.theta_tol) {
           o.certified = false;
           o.notes.push_back("the bracket could not be narrowed below " + fmt(hi - lo, "%.2e") + " deg: " + undecided_words(m) +
@@ -268,12 +255,11 @@ Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const Ons
       continue;
     }
     if (st == Side::stable) {
-      lo = t, gl = m.growth, wl = 1;
+      take_lo(t, m), wl = 1;
       if (kept == -1) wh /= 2;
       kept = -1;
     } else {
-      hi = t, gh = m.growth, shi = st, ill_k = m.ill_posed_k, wh = 1;
-      m_hi = m, d_hi = last;
+      take_hi(t, m, st), wh = 1;
       if (kept == +1) wl /= 2;
       kept = +1;
     }
@@ -282,12 +268,10 @@ Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const Ons
   if (shi == Side::ill_posed)
     throw io::NoSolution("onset: ill-posed before unstable: ill-posed from theta = " + fmt(hi, "%.6f") + " deg (k = " +
                          fmt(ill_k) + "), stable at " + fmt(lo, "%.6f") + " deg");
-  std::shared_ptr<const PointSource> dc;
   o.theta_c = gl < 0 && gh > 0 && std::isfinite(gl) ? lo - gl * (hi - lo) / (gh - gl) : (lo + hi) / 2;
   o.at_c = eval(o.theta_c);
-  dc = last;
   o.k_c = o.at_c.k;
-  const FlatRange fr = flat_range(*dc, o.at_c, s);
+  const FlatRange fr = flat_range(*last, o.at_c, s);
   o.k_lo = fr.lo, o.k_hi = fr.hi, o.lo_open = fr.lo_open, o.hi_open = fr.hi_open;
   if (o.at_c.verdict == Verdict::unresolved)
     o.notes.push_back("the verdict at theta_c is unresolved (" + std::to_string(o.at_c.count[3]) + " point(s))");

@@ -102,14 +102,6 @@ std::pair<cplx, double> nearest(const std::vector<cplx>& v, cplx x) {
   return best;
 }
 
-// Distance from v[i] to its nearest other element.
-double spacing_of(const std::vector<cplx>& v, std::size_t i) {
-  double d = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < v.size(); ++j)
-    if (j != i) d = std::min(d, std::abs(v[j] - v[i]));
-  return d;
-}
-
 // Distance from x to its nearest element of v other than x itself.
 double spacing_at(const std::vector<cplx>& v, cplx x) {
   double d = std::numeric_limits<double>::infinity();
@@ -145,7 +137,7 @@ Spectrum classify(const Finite& fine, const Finite& other, const Finite* older, 
     Eigen1 e;
     e.sigma = f[i];
     std::tie(e.partner, e.drift) = nearest(sp.check, f[i]);
-    e.spacing = spacing_of(f, i);
+    e.spacing = spacing_at(f, f[i]);
     double spacing_prev = inf;
     if (three && std::isfinite(e.drift)) {
       double d2 = inf;
@@ -153,7 +145,7 @@ Spectrum classify(const Finite& fine, const Finite& other, const Finite* older, 
       e.drift2 = d2;
       spacing_prev = spacing_at(sp.check, e.partner);
     }
-    const double to_band = band.present() ? band.distance(f[i]) : inf;
+    const double to_band = band.distance(f[i]);  // +inf without a band
     const bool agrees = e.drift <= s.agree_tol * std::max(std::abs(f[i]), s.rate_scale);
     const bool isolated = e.drift <= s.drift_tol * e.spacing;
     // The same eigenvalue at three resolutions: each step small against the spacing there. (Not
@@ -168,7 +160,7 @@ Spectrum classify(const Finite& fine, const Finite& other, const Finite* older, 
       continue;
     }
     if (converging && e.drift <= s.drift_tol * to_band &&
-        e.drift2 <= s.drift_tol * (band.present() ? band.distance(e.partner) : inf)) {
+        e.drift2 <= s.drift_tol * band.distance(e.partner)) {
       e.cls = Class::physical;
       const double r = e.drift / e.drift2;
       e.error = r < 1 ? e.drift * std::max(1.0, r / (1.0 - r)) : e.drift;

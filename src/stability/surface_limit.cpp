@@ -170,39 +170,17 @@ std::complex<double> refined(const Discrete& d, std::complex<double> guess) {
 
 }  // namespace
 
-SurfaceLayerCoefficients surface_layer_coefficients(const model::ColumnModel& m, const Eigen::VectorXd& q0) {
-  const auto& ph = m.physics();
+namespace {
+
+// The limit applies to model C with a degenerate surface only.
+void require_degenerate_model_c(const model::Physics& ph) {
   if (ph.kind != model::Kind::compressible)
     throw std::invalid_argument("surface limit: model C only (N and I have no compaction, §12)");
   if (ph.p_min > 0)
     throw std::invalid_argument("surface limit: P0 > 0 removes the surface degeneracy; the k^-1/2 layer scaling does not apply");
-  const Eigen::VectorXd I = m.inertial_number_flux(q0), phi = m.phi_flux(q0);
-  const double Im = I.mean(), phim = phi.mean();
-  if ((I.array() - Im).abs().maxCoeff() > 1e-6 * Im || (phi.array() - phim).abs().maxCoeff() > 1e-6 * phim)
-    throw std::invalid_argument("surface limit: the base state's I is not uniform");
-  SurfaceLayerCoefficients c;
-  c.theta = ph.theta;
-  c.I = Im;
-  c.mu = ph.friction->mu(Im);
-  c.dmu = ph.friction->dmu(Im);
-  c.phi = ph.dilatancy->phi(Im);
-  c.dphi = ph.dilatancy->dphi(Im);
-  c.mu_b = ph.mu_b;
-  return c;
 }
 
-SurfaceLayerCoefficients surface_layer_coefficients(const model::Physics& ph) {
-  if (ph.kind != model::Kind::compressible)
-    throw std::invalid_argument("surface limit: model C only (N and I have no compaction, §12)");
-  if (ph.p_min > 0)
-    throw std::invalid_argument("surface limit: P0 > 0 removes the surface degeneracy; the k^-1/2 layer scaling does not apply");
-  double I = NAN;
-  for (const auto& r : rheology::solve_mu(*ph.friction, std::tan(ph.theta)))
-    if (r.dmu > 0) {
-      I = r.I;
-      break;
-    }
-  if (!std::isfinite(I)) throw std::invalid_argument("surface limit: no rising root of mu(I) = tan(theta)");
+SurfaceLayerCoefficients coefficients_at(const model::Physics& ph, double I) {
   SurfaceLayerCoefficients c;
   c.theta = ph.theta;
   c.I = I;
@@ -212,6 +190,30 @@ SurfaceLayerCoefficients surface_layer_coefficients(const model::Physics& ph) {
   c.dphi = ph.dilatancy->dphi(I);
   c.mu_b = ph.mu_b;
   return c;
+}
+
+}  // namespace
+
+SurfaceLayerCoefficients surface_layer_coefficients(const model::ColumnModel& m, const Eigen::VectorXd& q0) {
+  const auto& ph = m.physics();
+  require_degenerate_model_c(ph);
+  const Eigen::VectorXd I = m.inertial_number_flux(q0), phi = m.phi_flux(q0);
+  const double Im = I.mean(), phim = phi.mean();
+  if ((I.array() - Im).abs().maxCoeff() > 1e-6 * Im || (phi.array() - phim).abs().maxCoeff() > 1e-6 * phim)
+    throw std::invalid_argument("surface limit: the base state's I is not uniform");
+  return coefficients_at(ph, Im);
+}
+
+SurfaceLayerCoefficients surface_layer_coefficients(const model::Physics& ph) {
+  require_degenerate_model_c(ph);
+  double I = NAN;
+  for (const auto& r : rheology::solve_mu(*ph.friction, std::tan(ph.theta)))
+    if (r.dmu > 0) {
+      I = r.I;
+      break;
+    }
+  if (!std::isfinite(I)) throw std::invalid_argument("surface limit: no rising root of mu(I) = tan(theta)");
+  return coefficients_at(ph, I);
 }
 
 std::vector<std::complex<double>> half_line_eigenvalues(const SurfaceLayerCoefficients& c, double eps, int n, double L) {
@@ -299,10 +301,10 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
     if (!off_continuum(s)) continue;
     double best = INFINITY;
     for (const auto& q : prev) best = std::min(best, std::abs(s - q));
-    // Converged to agree_tol, or moving by less than a tenth of its size: its sign is certain (the
+    // Converged to agree_tol, or moving by less than 1/sign_factor of its size: its sign is certain (the
     // same rule as the column's verdicts, dispersion.hpp; near θ_∞ s₀ ~ 1e-4 converges to ~1e-8
     // only, far from 1e-9).
-    if ((best < tol(s) || 10 * best < std::abs(s)) && (s.imag() >= 0)) r.isolated.push_back(s);
+    if ((best < tol(s) || st.sign_factor * best < std::abs(s)) && (s.imag() >= 0)) r.isolated.push_back(s);
   }
   if (r.isolated.empty()) {
     r.sign = 0;
@@ -349,8 +351,8 @@ SurfaceLimit surface_limit(const SurfaceLayerCoefficients& c, const SurfaceLimit
     if (!(dev < 0.25 * a0) || ((sj.real() > 0) != (r.s0.real() > 0))) expansion_ok = false;
   }
   // The certificate is about the sign: s₀'s movement between the two finest degrees, times the
-  // safety factor 10, must not reach 0 (its digits are reported as s0_error).
-  const bool converged = r.s0_error <= tol(r.s0) || 10 * r.s0_error < std::abs(r.s0.real());
+  // safety factor, must not reach 0 (its digits are reported as s0_error).
+  const bool converged = r.s0_error <= tol(r.s0) || st.sign_factor * r.s0_error < std::abs(r.s0.real());
   std::ostringstream os;
   os.precision(6);
   os << "s0 = " << r.s0.real() << (r.s0.imag() != 0 ? " (complex)" : "") << " +- " << r.s0_error << ", s1 = " << r.s1
@@ -383,7 +385,7 @@ SurfaceLimitOnset surface_limit_onset(model::Physics ph, double theta_lo, double
     if (!(s.real() > kZeroFloor) || std::abs(s.imag()) > 1e-6 * std::abs(s)) return double(NAN);
     double best = INFINITY;
     for (const auto& q : a) best = std::min(best, std::abs(q - s));
-    return best <= st.agree_tol * std::max(std::abs(s), 1e-3) || 10 * best < s.real() ? s.real() : double(NAN);
+    return best <= st.agree_tol * std::max(std::abs(s), 1e-3) || st.sign_factor * best < s.real() ? s.real() : double(NAN);
   };
   SurfaceLimitOnset o;
   double lo = theta_lo, hi = theta_hi, s_hi = s0_at(hi);

@@ -70,6 +70,7 @@ struct SurfaceLimitSettings {
   double agree_tol = 1e-6;                       // |Δs| between the two finest degrees, relative to max(|s|, 1e-3)
   double eps_fd = 1e-3;                          // ε step of the one-sided estimate of s₁ = ds/dε at 0
   double margin = 0.5;                           // k* where |s₁| k^{-2} = margin |s₀|
+  double sign_factor = 10;  // s₀'s sign is certain when |Δs₀| × this < |s₀| (as dispersion.hpp's sign_factor)
 };
 
 struct SurfaceLimit {
