@@ -9,7 +9,7 @@
 # Usage: cases/steady/sweep.sh [stripes] [angles...]   (from the repository root)
 set -e
 BIN=${1:-build/bin/stripes}
-shift 2>/dev/null || true
+if [ $# -gt 0 ]; then shift; fi
 ANGLES=${*:-"22 28 30 31 32 21 20 29 26 24 33 27 25 23"}
 OUT=out/steady
 mkdir -p "$OUT"
