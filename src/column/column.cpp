@@ -21,7 +21,15 @@ std::string fmt(double x) {
 struct XiOperators {
   Eigen::MatrixXd n2f, n2f_d, f2n, f2n_d, n_d, f_d;
   Eigen::RowVectorXd f2s, f2s_d, f2s_dd, n_surface_dd;  // at ξ = 1; dd: second derivative
+  Eigen::RowVectorXd f_top;  // the top flux point's value from the flux points below it
 };
+
+// Padded with a zero for the top point itself, so that f_top · f is the prediction for f(top).
+Eigen::RowVectorXd top_from_below(const Eigen::MatrixXd& w) {
+  Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(w.cols() + 1);
+  r.head(w.cols()) = w.row(0);
+  return r;
+}
 
 XiOperators spectral(const Eigen::VectorXd& xin, const Eigen::VectorXd& xif) {
   XiOperators o;
@@ -35,6 +43,8 @@ XiOperators spectral(const Eigen::VectorXd& xin, const Eigen::VectorXd& xif) {
   o.f2s_d = o.f2s * o.f_d;
   o.f2s_dd = o.f2s_d * o.f_d;
   o.n_surface_dd = (o.n_d * o.n_d).row(xin.size() - 1);
+  const Eigen::Index nf = xif.size();
+  o.f_top = top_from_below(interpolation_matrix(xif.head(nf - 1), xif.tail(1)));
   return o;
 }
 
@@ -51,6 +61,8 @@ XiOperators local(const Eigen::VectorXd& xin, const Eigen::VectorXd& xif, int p)
   o.f2s_d = local_operator(xif, one, 1, p).row(0);
   o.f2s_dd = local_operator(xif, one, 2, p).row(0);
   o.n_surface_dd = local_operator(xin, one, 2, p).row(0);
+  const Eigen::Index nf = xif.size();
+  o.f_top = top_from_below(local_operator(xif.head(nf - 1), xif.tail(1), 0, p));
   return o;
 }
 
@@ -198,6 +210,7 @@ Column::Column(int degree, double depth, MapSpec spec, Method method)
   f_dz_ = inv_metric_f.asDiagonal() * o.f_d;
 
   f2s_ = o.f2s;
+  f_top_ = o.f_top;
   if (map_ == Map::linear) {
     f2s_dz_ = o.f2s_d / h_;
   } else {

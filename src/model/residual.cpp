@@ -151,9 +151,11 @@ Eigen::VectorXd ColumnModel::steady_residual(const Eigen::VectorXd& q) const {
                                              phin(j), row3(div, j));
     for (int i = 0; i < 3; ++i) R(lay_.vel(i, j)) = r[i];
   }
+  const int closed = closed_flux_point();
   for (int m = 0; m < nf; ++m)
-    R(lay_.scalar(m)) = mass_residual<double>(ph_, row3(f.u_f, m), z_gradient<double>(row3(f.du_f, m)), phif(m),
-                                              {0.0, 0.0, f.ds(m)}, 0.0);
+    R(lay_.scalar(m)) = m == closed ? top_closure_residual<double>(f.s(m), (col_.flux_top_from_below() * f.s).value())
+                                    : mass_residual<double>(ph_, row3(f.u_f, m), z_gradient<double>(row3(f.du_f, m)),
+                                                            phif(m), {0.0, 0.0, f.ds(m)}, 0.0);
   return R;
 }
 
@@ -229,6 +231,14 @@ Tangent::Tangent(const ColumnModel& model, const Eigen::VectorXd& q0) : model_(m
                                                 {D::variable(0.0, T::grad_eta(0)), D::variable(0.0, T::grad_eta(1))});
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < T::count; ++k) Jt_(i, k) = r[i].d[k];
+  }
+  {  // Top closure of model C's φ.
+    using CL = ClosureSlots;
+    using D = Dual<CL::count>;
+    const int m = model.closed_flux_point();
+    const double s_top = m >= 0 ? f.s(m) : 0.0, pred = m >= 0 ? (col.flux_top_from_below() * f.s).value() : 0.0;
+    const D r = top_closure_residual<D>(D::variable(s_top, CL::phi), D::variable(pred, CL::predicted));
+    for (int k = 0; k < CL::count; ++k) Jcl_(0, k) = r.d[k];
   }
   {  // Kinematic condition at the surface node.
     using K = KinematicSlots;
@@ -307,8 +317,15 @@ void Tangent::assemble(double kx, double ky, Eigen::MatrixXcd& J, Eigen::MatrixX
 
   // Mass / continuity at the flux points.
   using C = MassSlots;
+  const int closed = model_.closed_flux_point();
   for (int m = 0; m < nf; ++m) {
     const int row = L.scalar(m);
+    if (m == closed) {
+      using CL = ClosureSlots;
+      J(row, L.scalar(m)) += Jcl_(0, CL::phi);
+      J.row(row).segment(L.scalar(0), nf) += Jcl_(0, CL::predicted) * col.flux_top_from_below().cast<cplx>();
+      continue;
+    }
     const auto& Jc = Jc_[m];
     for (int cidx = 0; cidx < 3; ++cidx) {
       J.row(row).segment(L.vel(cidx, 0), nn) += Jc(0, C::u(cidx)) * n2f.row(m);

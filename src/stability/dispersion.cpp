@@ -197,15 +197,15 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   // in this direction (short_wave_growth).
   if (!grows && crit != Criterion::well_posed) grows = short_wave_growth(kx, ky);
   judge(p, dec, sp, crit, grows);
-  if (p.verdict == Verdict::stable && kx == 0.0) {
-    const double pred = tail_prediction(std::abs(ky));
-    if (pred > 0) {
-      p.verdict = Verdict::unresolved;
-      p.reason = Reason::tail_grows;
-      p.sign = 0;
-    }
-  }
+  if (p.verdict == Verdict::stable && kx == 0.0) guard_tail(p, tail_prediction(std::abs(ky)));
   return p;
+}
+
+void guard_tail(Point& p, double prediction) {
+  if (p.verdict != Verdict::stable || !(prediction > 0)) return;
+  p.verdict = Verdict::unresolved;
+  p.reason = Reason::tail_grows;
+  p.sign = 0;
 }
 
 double Dispersion::tail_prediction(double k) const {

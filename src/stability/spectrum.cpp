@@ -102,18 +102,21 @@ std::pair<cplx, double> nearest(const std::vector<cplx>& v, cplx x) {
   return best;
 }
 
-// Distance from x to its nearest element of v other than x itself.
-double spacing_at(const std::vector<cplx>& v, cplx x) {
-  double d = std::numeric_limits<double>::infinity();
+// Distance from x to its nearest element of v other than x itself (second: to the second nearest).
+double spacing_at(const std::vector<cplx>& v, cplx x, bool second = false) {
+  const double inf = std::numeric_limits<double>::infinity();
+  double d1 = inf, d2 = inf;
   bool skipped = false;
   for (const cplx c : v) {
     if (!skipped && c == x) {
       skipped = true;
       continue;
     }
-    d = std::min(d, std::abs(c - x));
+    const double d = std::abs(c - x);
+    if (d < d1) d2 = d1, d1 = d;
+    else d2 = std::min(d2, d);
   }
-  return d;
+  return second ? d2 : d1;
 }
 
 }  // namespace
@@ -159,8 +162,17 @@ Spectrum classify(const Finite& fine, const Finite& other, const Finite* older, 
       sp.eig.push_back(e);
       continue;
     }
-    if (converging && e.drift <= s.drift_tol * to_band &&
-        e.drift2 <= s.drift_tol * band.distance(e.partner)) {
+    // Isolated and converging: physical off the band (its steps small against the distance to it);
+    // on the band too when the steps contract, since a member slides along the band by about its
+    // spacing at every step (an eigenvalue embedded in the continuum: jop2006 C, k = 0.01, the
+    // surface-height mode −2.6106e-3, drift 4.8e-7 then 9e-8 against spacings of 1e-3).
+    // On the band the older step's isolation is judged against the second-nearest eigenvalue: members
+    // slide past an embedded mode, and one passing close at one resolution must not hide it (the
+    // example at degree 52: a member 3.5e-5 away).
+    const bool off_band = e.drift <= s.drift_tol * to_band && e.drift2 <= s.drift_tol * band.distance(e.partner);
+    const bool embedded = three && std::isfinite(e.drift2) && e.drift < e.drift2 && isolated &&
+                          e.drift2 <= s.drift_tol * spacing_at(sp.check, e.partner, true);
+    if ((converging && off_band) || embedded) {
       e.cls = Class::physical;
       const double r = e.drift / e.drift2;
       e.error = r < 1 ? e.drift * std::max(1.0, r / (1.0 - r)) : e.drift;
@@ -172,17 +184,24 @@ Spectrum classify(const Finite& fine, const Finite& other, const Finite* older, 
     if (band.present() && !converging) {
       const double re = f[i].real();
       if (re <= band.re_max && to_band <= s.band_tol * band_scale) {
-        // On the band. Far from Re σ = 0 a member can hide nothing; near it, a member moves along the
-        // band, while an under-resolved mode heading right of the band's end would be a monotone,
-        // contracting sequence whose limit lies beyond it.
+        // On the band. Far from Re σ = 0 a member can hide no growth, but an eigenvalue that barely
+        // moves against its spacing and its distance from the band is no member (members slide
+        // along the band by its local spacing): it stays a candidate, so that the reported mode is
+        // the rightmost one (prl2009 C, k = 0.098: −0.02232 ± 0.02729i, drift 3e-7, 0.027 off the
+        // real band). Near 0 a member moves along the band, while an under-resolved mode heading
+        // right of the band's end would be a monotone, contracting sequence whose limit lies beyond it.
         if (re < -s.margin) {
-          e.cls = Class::continuum;
+          if (!(isolated && e.drift <= s.drift_tol * to_band)) e.cls = Class::continuum;
         } else if (three) {
           const double a = e.partner2.real(), b = e.partner.real(), c = re;
           const double lim = aitken_limit(a, b, c);
           const bool heads_out = c > b && std::isfinite(lim) && (c - b) <= 0.5 * (b - a) &&
                                  lim > band.re_max + 0.5 * (band.re_max - c);
-          if (!heads_out) e.cls = Class::continuum;
+          // and it slides: an eigenvalue that stays put (isolated: its step small against its spacing)
+          // while the members around it move by theirs is embedded in the band, not of it: it stays a
+          // candidate until its steps show it converging (above).
+          const bool slides = !isolated;
+          if (!heads_out && slides) e.cls = Class::continuum;
         }
       } else if (re > band.re_max && three) {
         // Right of the band's maximum: the discretised band edge (the free surface end, λ → 0) puts

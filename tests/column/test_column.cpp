@@ -296,3 +296,32 @@ TEST(ColumnLayer, LayerForRule) {
   }
   EXPECT_THROW(layer_for(1.0, 0.0), std::invalid_argument);
 }
+
+// The top flux point's value from the points below it (model C's φ closure): exact for the
+// polynomials in ξ of one degree less than the flux polynomial (spectral), of the stencil's degree
+// (fd2: linear, fd4: cubic), on every map; its own entry is zero, and a field that is a polynomial
+// of the full flux degree is not reproduced (the top point carries information of its own).
+TEST(Column, TopFluxPointFromTheOnesBelow) {
+  using stripes::column::MapSpec;
+  using stripes::column::Method;
+  struct Case { Method method; int degree; int exact; };
+  for (const Case c : {Case{Method::chebyshev, 12, 10}, Case{Method::fd2, 16, 1}, Case{Method::fd4, 16, 3}})
+    for (const MapSpec map : {MapSpec{Map::linear, 0.0}, MapSpec{Map::sqrt_surface, 0.0}, MapSpec{Map::layer, 0.2}}) {
+      const Column col(c.degree, h, map, c.method);
+      const Eigen::RowVectorXd& w = col.flux_top_from_below();
+      const int nf = col.n_flux();
+      ASSERT_EQ(w.size(), nf);
+      EXPECT_EQ(w(nf - 1), 0.0);
+      auto poly = [&](int p) {
+        Eigen::VectorXd f(nf);
+        for (int m = 0; m < nf; ++m) f(m) = std::pow(0.3 + col.xi_of(col.z_flux()(m)), p);
+        return f;
+      };
+      for (int p = 0; p <= c.exact; ++p) {
+        const Eigen::VectorXd f = poly(p);
+        EXPECT_NEAR(w * f, f(nf - 1), 1e-11 * std::abs(f(nf - 1))) << "degree " << p;
+      }
+      const Eigen::VectorXd g = poly(c.exact + 1);
+      EXPECT_GT(std::abs(w * g - g(nf - 1)), 1e-9 * std::abs(g(nf - 1)));
+    }
+}

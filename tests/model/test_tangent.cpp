@@ -131,6 +131,8 @@ Eigen::VectorXcd residual_harmonic(const model::ColumnModel& m, const Eigen::Vec
     for (int f = 0; f < nf; ++f)
       R(L.scalar(f)) = model::mass_residual<double>(ph, {U_f(f, 0), U_f(f, 1), U_f(f, 2)}, grad(Uth_f, dU_f, f),
                                                     comp ? s(f) : ph.phi_const, {kx * s_th(f), ky * s_th(f), ds(f)}, s_t(f));
+    // model C: φ at the top flux point continues the field below (its own closure, no mass row)
+    if (comp) R(L.scalar(nf - 1)) = s(nf - 1) - (col.flux_top_from_below() * s).value();
     // σ(h + η) n = 0 with σ(h + η) = σ(h) + η ∂z σ(h) and n = ∇(z − h − η).
     const double eta = q[k](L.eta()), eta_th = qth[k](L.eta());
     const Eigen::RowVectorXd sig_h = col.flux_to_surface() * sig[k] + eta * (col.flux_to_surface_dz() * sig[k]);

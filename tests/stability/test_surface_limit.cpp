@@ -155,8 +155,7 @@ TEST(SurfaceLimit, SignOfTheTailAndItsOnsetAngle) {
   EXPECT_LT(theta_inf[0], 29.80);
   // The column at k = 10 on either side of θ_∞: at 29.80° a converged growing mode, equal to the
   // half-line prediction (the column resolves the φ′ layer √Z ~ s₀ less well than the half-line as
-  // s₀ → 0: 5e-5 here); at 29.75° (below θ_∞) no mode: the rightmost eigenvalue is positive but falls
-  // with the degree (the discretised continuum edge), not a converged eigenvalue.
+  // s₀ → 0: 5e-5 here); at 29.75° (below θ_∞) no mode.
   const double pred = s_branch(coefficients(29.8), 0.01) / std::sqrt(10.0);
   const double a = column_sigma(29.8, 10, 56, pred, 2.0), b = column_sigma(29.8, 10, 64, pred, 2.0);
   std::printf("29.80 deg, k = 10, h = 2: column %.10e, %.10e (n = 56, 64), half-line %.10e\n", a, b, pred);
@@ -171,7 +170,11 @@ TEST(SurfaceLimit, SignOfTheTailAndItsOnsetAngle) {
   column_sigma(29.75, 10, 64, 0.0, 2.0, &r64);
   std::printf("29.75 deg, k = 10, h = 2: rightmost %.4e (n = 48), %.4e (n = 64): ratio %.2f, ~n^%.2f\n", r48, r64,
               r48 / r64, std::log(r64 / r48) / std::log(64.0 / 48.0));
-  EXPECT_GT(r48 / r64, 2.0);
+  // With φ's top closure (docs/model.md §7) there is no positive eigenvalue below θ_∞: the rightmost
+  // is the discretised continuum's edge, left of 0 and approaching it as n grows (~n^-2).
+  EXPECT_LT(r48, 0.0);
+  EXPECT_LT(r64, 0.0);
+  EXPECT_GT(r64, r48);
 }
 
 // The limit mode's local structure at the surface (§15.2): the streak U carries a sqrt(Z) term

@@ -327,19 +327,32 @@ TEST(Verdicts, ReasonsThatComeFromTheLadder) {
     EXPECT_NEAR(q.sigma.real(), 1.00651e-3, 5e-8);  // the independent solver's value (issue 17)
     EXPECT_LT(q.error, 1e-6);
   }
-  // tail_grows: 0.0008° above θ_∞ = 29.7634° the limit predicts σ ≈ +1e-5 at k ≈ 9.5, where the
-  // column's stripe mode sits on the continuum's edge and nothing separates them: not `stable`.
+  // 0.0008° above θ_∞ = 29.7634° the limit predicts σ ≈ +1e-5 at k ≈ 9.5. With φ's top closure the
+  // column resolves that growth itself: a certified growing mode (before it, the stripe mode sat on
+  // the edge of the artefact and the point relied on the limit to avoid `stable`).
+  // tail_grows: the limit's prediction overrules a column `stable` (measured below θ_∞, where the
+  // column certifies stability): the two methods disagree, so the point is unresolved.
   {
     auto v = test::verdicts(test::dense_c(29.7642), stability::degree_ladder(32, 25, 140));
     const double pred = v.d->tail_prediction(9.486833);
     EXPECT_GT(pred, 0.0);
     EXPECT_LT(pred, 1e-4);
     const auto p = v.d->at(0.0, 9.486833);
-    EXPECT_EQ(p.verdict, Verdict::unresolved);
-    EXPECT_EQ(p.reason, stability::Reason::tail_grows);
-    // Below θ_∞ the limit has no growing mode and predicts nothing.
-    auto w = test::verdicts(test::dense_c(29.75), {25, 32});
+    std::printf("29.7642 deg, k = 9.486833: column %.6e +- %.1e, limit %.6e\n", p.sigma.real(), p.error, pred);
+    EXPECT_EQ(p.verdict, Verdict::unstable);
+    EXPECT_EQ(p.sign, +1);
+    EXPECT_GT(p.sigma.real(), 10 * p.error);
+    // Below θ_∞ the limit has no growing mode and predicts nothing, and the column certifies `stable`.
+    auto w = test::verdicts(test::dense_c(29.75), stability::degree_ladder(32, 25, 140));
     EXPECT_TRUE(std::isnan(w.d->tail_prediction(9.486833)));
+    auto q = w.d->at(0.0, 9.486833);
+    ASSERT_EQ(q.verdict, Verdict::stable);
+    stability::guard_tail(q, std::nan(""));
+    EXPECT_EQ(q.verdict, Verdict::stable);
+    stability::guard_tail(q, pred);
+    EXPECT_EQ(q.verdict, Verdict::unresolved);
+    EXPECT_EQ(q.reason, stability::Reason::tail_grows);
+    EXPECT_EQ(q.sign, 0);
   }
 }
 

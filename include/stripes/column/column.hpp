@@ -92,6 +92,10 @@ class Column {
   const Eigen::MatrixXd& flux_dz() const { return f_dz_; }  // d/dz of the flux polynomial, at flux points
   const Eigen::RowVectorXd& flux_to_surface() const { return f2s_; }
   const Eigen::RowVectorXd& flux_to_surface_dz() const { return f2s_dz_; }
+  // The value at the top flux point predicted from the flux points below it (the polynomial of one
+  // degree less, or the local stencil of fd2/fd4); its own entry is 0. Closes a field that has no
+  // equation of its own at the point nearest the surface (model C's φ: docs/model.md §7).
+  const Eigen::RowVectorXd& flux_top_from_below() const { return f_top_; }
   // ∫_0^h f dz for f given at the nodes (exact for the interpolating polynomial; for fd, of the local
   // interpolants).
   const Eigen::RowVectorXd& node_weights() const { return wn_; }
@@ -112,7 +116,7 @@ class Column {
   Method method_;
   Eigen::VectorXd xin_, xif_, zn_, zf_;
   Eigen::MatrixXd n2f_, n2f_dz_, f2n_, f2n_dz_, n_dz_, f_dz_;
-  Eigen::RowVectorXd f2s_, f2s_dz_, wn_;
+  Eigen::RowVectorXd f2s_, f2s_dz_, f_top_, wn_;
 };
 
 }  // namespace stripes::column

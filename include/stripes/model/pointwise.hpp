@@ -2,7 +2,8 @@
 // The y–z equations at one point, written once for any scalar type T (double: the residual;
 // Dual<N>: its exact tangent). The residual form is R(q, ∂t q) = 0 with
 //   momentum (column nodes):  φ (∂t u + (∇u) u) − ∇·σ − φ g
-//   mass (flux points):       N, I: ∇·u        C: ∂t φ + u·∇φ + φ ∇·u
+//   mass (flux points):       N, I: ∇·u        C: ∂t φ + u·∇φ + φ ∇·u, except at the top flux point:
+//   top closure (C):          φ − (φ predicted from the flux points below)
 //   traction (surface node):  σ(h + η) n,  n = (−∂x η, −∂y η, 1)
 //   kinematic (surface):      ∂t η + u ∂x η + v ∂y η − w
 // ∇·σ, and σ and ∂z σ at the surface, are inputs: the column computes them from σ at the flux points.
@@ -54,6 +55,13 @@ struct TractionSlots {
   static constexpr int count = 21;
 };
 
+// top_closure_residual(φ at the top flux point, φ predicted there from the points below).
+struct ClosureSlots {
+  static constexpr int phi = 0;
+  static constexpr int predicted = 1;
+  static constexpr int count = 2;
+};
+
 // kinematic_residual(u at the surface, ∂t η, (∂x η, ∂y η)).
 struct KinematicSlots {
   static constexpr int u(int c) { return c; }
@@ -80,6 +88,15 @@ T mass_residual(const Physics& ph, const Vector<T>& u, const Tensor<T>& G, const
   const T div = G[0][0] + G[1][1] + G[2][2];
   if (ph.kind != Kind::compressible) return div;
   return phi_t + u[0] * grad_phi[0] + u[1] * grad_phi[1] + u[2] * grad_phi[2] + phi * div;
+}
+
+// Model C's φ has no mass equation at the flux point nearest the surface: it continues the field
+// below. Its mass row there carried a grid mode of the surface (σ > 0, shrinking like n^-1.9, at
+// every k ≳ 1) that the continuum has not: the compaction rate λ ∝ √P vanishes at z = h, so φ at
+// the surface drives nothing and is driven by the flow alone (docs/model.md §7, "The top closure").
+template <class T>
+T top_closure_residual(const T& phi, const T& predicted) {
+  return phi - predicted;
 }
 
 // Zero traction on the deflected surface z = h + η, transferred to z = h: σ(h + η) ≈ σ + η ∂z σ

@@ -22,6 +22,9 @@ class ColumnModel {
   const Physics& physics() const { return ph_; }
   const column::Column& column() const { return col_; }
   const Layout& layout() const { return lay_; }
+  // The flux point whose scalar row is the top closure instead of mass (model C: φ there continues
+  // the field below, pointwise.hpp); -1 where every flux point has its mass row.
+  int closed_flux_point() const { return ph_.kind == Kind::compressible ? lay_.nf - 1 : -1; }
 
   // q: the steady unknowns (u, v, w at nodes; s at flux points). Throws std::domain_error where the
   // state leaves the laws' domain (γ̇ <= 0 or p <= 0 at a flux point).
@@ -58,6 +61,7 @@ class Tangent {
   std::vector<Eigen::Matrix<double, 1, MassSlots::count>> Jc_;
   Eigen::Matrix<double, 3, TractionSlots::count> Jt_;
   Eigen::Matrix<double, 1, KinematicSlots::count> Jk_;
+  Eigen::Matrix<double, 1, ClosureSlots::count> Jcl_;
 };
 
 }  // namespace stripes::model

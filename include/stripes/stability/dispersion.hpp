@@ -113,6 +113,10 @@ Decision decide(const Spectrum& sp, const DispersionSettings& s);
 // with ill-posed (or unknown) criterion: ill-posed; growth, well-posed criterion, no certified sign:
 // unresolved (reason 2); an ill-posed criterion without growth: unresolved (reason 7).
 void judge(Point& p, const Decision& dec, const Spectrum& sp, Criterion crit, bool grows);
+// The short-wave limit's word on a judged point at k_x = 0 (prediction: its σ at this k, NaN where it
+// predicts nothing): a `stable` point where it predicts growth is `unresolved` (reason 9), whatever
+// the column's certificate says — the two methods disagree and neither is shown wrong.
+void guard_tail(Point& p, double prediction);
 
 // The σ a result reports as p's growth rate and frequency (tables, CSV, HDF5): the physical
 // eigenvalue where the verdict is stable or unstable (its accuracy is p.error; p.converged says

@@ -1,6 +1,7 @@
 # Regression rows that are unresolved: the dense glass beads of dense_unstable.yaml with the ladder capped
-# at degree 41: the surface mode near k ~ 1-4 is not resolved there, its sign not certain; the
-# points say so instead of guessing (dense_unstable.yaml resolves them at degree 134).
+# at degree 41: the surface mode at k = 4 is not resolved there, its sign not certain; the point says
+# so instead of guessing (dense_unstable.yaml resolves it at degree 107). With model C's top closure
+# of phi the capped ladder certifies k ~ 1.7 (it did not before).
 flow:
   model: C
   theta: 29.85
