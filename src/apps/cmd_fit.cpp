@@ -14,15 +14,29 @@
 #include "stripes/fit/source.hpp"
 #include "stripes/io/h5.hpp"
 #include "stripes/io/options.hpp"
+#include "stripes/io/rheology.hpp"
 
 namespace stripes::apps {
 namespace {
 
-std::string join(const Eigen::VectorXd& q) {
-  std::ostringstream o;
-  o.precision(10);
-  for (int k = 0; k < q.size(); ++k) o << (k ? "," : "") << q[k];
-  return o.str();
+// The block the fit writes: mu(I) a Jop law (q = mu_s, mu_2, I_0) or a polynomial on the fitted
+// I-range, Phi(I) linear (q = phi_max, -slope) or quadratic on its range. A law that no case would
+// accept is no answer: refused before anything is written.
+rheology::Rheology fitted_rheology(const fit::Fit& mu, const fit::Fit& phi) {
+  rheology::Rheology r;
+  try {
+    if (mu.family == "jop")
+      r.friction = rheology::make_jop(mu.q[0], mu.q[1], mu.q[2]);
+    else
+      r.friction = rheology::make_polynomial({mu.q.data(), mu.q.data() + mu.q.size()}, {mu.I_min, mu.I_max});
+    if (phi.q.size() == 2)
+      r.dilatancy = rheology::make_linear_dilatancy(phi.q[0], -phi.q[1]);
+    else
+      r.dilatancy = rheology::make_quadratic_dilatancy(phi.q[0], phi.q[1], phi.q[2], {phi.I_min, phi.I_max});
+  } catch (const std::invalid_argument& e) {
+    throw io::NoSolution(std::string("the fitted rheology is not a law a case accepts: ") + e.what());
+  }
+  return r;
 }
 
 int fit_fn(Context& ctx) {
@@ -94,6 +108,7 @@ int fit_fn(Context& ctx) {
   if (mu_law == "jop")
     if (const std::string why = fit::jop_refusal(fits[0]); !why.empty())
       throw io::NoSolution(why + ": fit several angles together (-fit_input a.h5,b.h5) or use -fit_mu_law poly");
+  const rheology::Rheology law = fitted_rheology(mu_law == "jop" ? fits[0] : fits[1], phi_law == "linear" ? fits[2] : fits[3]);
   int nb = 0;
   for (const fit::Source& src : sources) nb += src.blocks();
   const char* what[4] = {"mu", "mu", "phi", "phi"};
@@ -172,17 +187,7 @@ int fit_fn(Context& ctx) {
     for (int i = 0; i < x.q.size(); ++i) y << " " << x.names[i] << " = " << x.q[i] << " +- " << std::sqrt(x.cov(i, i));
     y << "; chi2/dof " << x.chi2_dof << "; I in [" << x.I_min << ", " << x.I_max << "]\n";
   }
-  const fit::Fit& m = mu_law == "jop" ? fits[0] : fits[1];
-  const fit::Fit& p = phi_law == "linear" ? fits[2] : fits[3];
-  y << "rheology:\n";
-  if (mu_law == "jop")
-    y << "  mu_law: jop\n  mu_s: " << m.q[0] << "\n  mu_2: " << m.q[1] << "\n  I_0: " << m.q[2] << "\n";
-  else
-    y << "  mu_law: poly\n  mu_poly: " << join(m.q) << "\n  mu_range: " << m.I_min << "," << m.I_max << "\n";
-  if (phi_law == "linear")
-    y << "  phi_law: linear\n  phi_max: " << p.q[0] << "\n  phi_slope: " << -p.q[1] << "\n";
-  else
-    y << "  phi_law: quadratic\n  phi_quad: " << join(p.q) << "\n  phi_range: " << p.I_min << "," << p.I_max << "\n";
+  io::write_rheology(y, law, 10);
   std::ofstream(yaml) << y.str();
   std::printf("%s", y.str().c_str());
   std::printf("wrote %s and %s\n", ctx.output_path.c_str(), yaml.c_str());

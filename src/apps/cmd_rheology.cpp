@@ -9,6 +9,7 @@
 #include "stripes/io/csv.hpp"
 #include "stripes/io/h5.hpp"
 #include "stripes/io/options.hpp"
+#include "stripes/io/rheology.hpp"
 #include "stripes/model/options.hpp"
 #include "stripes/rheology/wellposed.hpp"
 
@@ -19,7 +20,7 @@ int run(Context& ctx) {
   const model::Kind kind = model::read_kind(ctx.comm);
   if (kind == model::Kind::newtonian)
     throw io::InputError("option -flow_model: value 'N' has no friction law mu(I); expected I or C for `stripes rheology`");
-  const model::Rheology r = model::read_rheology(ctx.comm, kind, true);
+  const rheology::Rheology r = io::read_rheology(ctx.comm, kind, true);
   const auto range = r.friction->valid_range();
   io::Options o(ctx.comm, "rheology_", "Rheology table");
   const double lo_def = range.lo > 0 ? range.lo : 1e-3;

@@ -20,8 +20,23 @@ Command::Command(std::string n, std::string s, Run r, std::vector<std::string> p
 
 const std::vector<const Command*>& registry() { return mutable_registry(); }
 
+std::vector<std::string> Command::owned() const {
+  std::vector<std::string> p = prefixes;
+  if (outputs != Outputs::none) p.push_back("output");
+  if (outputs == Outputs::h5_csv) p.push_back("csv");
+  return p;
+}
+
+std::vector<std::string> known_prefixes() {
+  std::vector<std::string> known;
+  for (const Command* c : registry())
+    for (const std::string& p : c->owned())
+      if (std::find(known.begin(), known.end(), p) == known.end()) known.push_back(p);
+  return known;
+}
+
 void Context::check_options(bool solvers_pending) const {
-  if (!help || dry_run) io::check_unused_options(owned, solvers_pending);
+  if (!help || dry_run) io::check_unused_options(owned, known_prefixes(), solvers_pending);
 }
 
 }  // namespace stripes::apps

@@ -40,8 +40,14 @@ struct Command {
   std::vector<std::string> prefixes;
   Outputs outputs;
   bool reads_result = false;
+  // The option prefixes the command reads: its own, and "output" / "csv" where it writes those.
+  std::vector<std::string> owned() const;
 };
 
 const std::vector<const Command*>& registry();
+
+// The option prefixes of every registered command (each Command::owned): a case file may hold the
+// sections of any command; a key under none of them is a typo.
+std::vector<std::string> known_prefixes();
 
 }  // namespace stripes::apps

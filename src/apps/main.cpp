@@ -215,9 +215,7 @@ int main(int argc, char** argv) {
   stripes::apps::Context ctx;
   ctx.command = cmd->name;
   ctx.case_file = case_file;
-  ctx.owned = cmd->prefixes;
-  if (cmd->outputs != stripes::apps::Outputs::none) ctx.owned.push_back("output");
-  if (cmd->outputs == stripes::apps::Outputs::h5_csv) ctx.owned.push_back("csv");
+  ctx.owned = cmd->owned();
   MPI_Comm_rank(ctx.comm, &ctx.rank);
   MPI_Comm_size(ctx.comm, &ctx.size);
   stripes::io::set_help_requested(help);

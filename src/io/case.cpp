@@ -236,13 +236,6 @@ const char* skip_petsc_option_files() {
   return arg;
 }
 
-const std::vector<std::string>& known_prefixes() {
-  static const std::vector<std::string> p = {"rheology_", "flow_", "column_", "base_", "dispersion_", "bench_",
-                                             "dem_",      "cg_",   "fit_",    "output", "csv", "eps_", "st_",
-                                             "spectrum_", "onset_"};
-  return p;
-}
-
 void load_case(const std::string& path, int* argc, char*** argv) {
   if (const char* y = std::getenv("PETSC_OPTIONS_YAML"); y && *y)
     throw InputError("environment variable PETSC_OPTIONS_YAML is not read by stripes (it would override the case "
@@ -323,7 +316,8 @@ std::string resolved_options() {
   return out;
 }
 
-void check_unused_options(const std::vector<std::string>& owned, bool solvers_pending) {
+void check_unused_options(const std::vector<std::string>& owned, const std::vector<std::string>& known_prefixes,
+                          bool solvers_pending) {
   PetscInt n = 0;
   char** names = nullptr;
   char** values = nullptr;
@@ -335,7 +329,7 @@ void check_unused_options(const std::vector<std::string>& owned, bool solvers_pe
     if (solvers_pending && is_solver_option(name)) continue;
     bool mine = false, known = false;
     for (const auto& p : owned) mine = mine || starts_with(name, p);
-    for (const auto& p : known_prefixes()) known = known || starts_with(name, p);
+    for (const auto& p : known_prefixes) known = known || starts_with(name, p);
     // A case file (or $PETSC_OPTIONS) may hold the sections of several commands; a key typed on
     // the command line is meant for this one.
     if (mine || !known || option_source(name) == "command line") {

@@ -58,6 +58,8 @@ class Linear final : public DilatancyLaw {
            fmt(k_) + ", valid for 0 <= I <= " + fmt(pm_ / k_);
   }
 
+  LawParameters parameters() const override { return {"linear", {{"phi_max", {pm_}}, {"phi_slope", {k_}}}}; }
+
  private:
   double pm_, k_;
 };
@@ -99,6 +101,10 @@ class Quadratic final : public DilatancyLaw {
            " I^2, valid for " + fmt(v_.lo) + " <= I <= " + fmt(v_.hi);
   }
 
+  LawParameters parameters() const override {
+    return {"quadratic", {{"phi_quad", {c0_, c1_, c2_}}, {"phi_range", {v_.lo, v_.hi}}}};
+  }
+
  private:
   double c0_, c1_, c2_;
   Interval v_;
@@ -136,6 +142,8 @@ class TabulatedDilatancy final : public DilatancyLaw {
            std::to_string(s_.x().size()) + " points, " + fmt(s_.x().front()) + " <= I <= " +
            fmt(s_.x().back());
   }
+
+  LawParameters parameters() const override { return {"table", {{"phi_table_I", s_.x()}, {"phi_table_phi", s_.y()}}}; }
 
  private:
   detail::SteffenSpline s_;

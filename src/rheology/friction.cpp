@@ -40,7 +40,7 @@ std::string fmt(double v) {
 // ---------------------------------------------------------------------------------------------
 class Jop final : public FrictionLaw {
  public:
-  Jop(double mu_s, double mu_2, double I_0) : mu_s_(mu_s), dmu_(mu_2 - mu_s), I0_(I_0) {}
+  Jop(double mu_s, double mu_2, double I_0) : mu_s_(mu_s), mu_2_(mu_2), dmu_(mu_2 - mu_s), I0_(I_0) {}
   double mu(double I) const override { return mu_s_ + dmu_ * I / (I0_ + I); }
   double dmu(double I) const override { return dmu_ * I0_ / ((I0_ + I) * (I0_ + I)); }
   double d2mu(double I) const override {
@@ -52,9 +52,10 @@ class Jop final : public FrictionLaw {
     return "Jop et al. 2006: mu = mu_s + (mu_2 - mu_s) I/(I_0 + I), mu_s = " + fmt(mu_s_) +
            ", mu_2 = " + fmt(mu_s_ + dmu_) + ", I_0 = " + fmt(I0_);
   }
+  LawParameters parameters() const override { return {"jop", {{"mu_s", {mu_s_}}, {"mu_2", {mu_2_}}, {"I_0", {I0_}}}}; }
 
  private:
-  double mu_s_, dmu_, I0_;
+  double mu_s_, mu_2_, dmu_, I0_;  // mu_2 as given: mu_s + (mu_2 - mu_s) need not round to it
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -100,6 +101,10 @@ class BarkerGray final : public FrictionLaw {
            fmt(up_.mu_inf) + ", alpha = " + fmt(alpha_) + ", I_1^N = " + fmt(I1_) +
            ", A_minus = " + fmt(A_);
   }
+  LawParameters parameters() const override {
+    return {"barker_gray",
+            {{"mu_s", {up_.mu_s}}, {"mu_2", {up_.mu_2}}, {"I_0", {up_.I0}}, {"mu_inf", {up_.mu_inf}}, {"alpha", {alpha_}}}};
+  }
 
  private:
   BGUpper up_;
@@ -137,6 +142,7 @@ class Polynomial final : public FrictionLaw {
     }
     return s + ", valid for " + fmt(v_.lo) + " <= I <= " + fmt(v_.hi);
   }
+  LawParameters parameters() const override { return {"poly", {{"mu_poly", c_}, {"mu_range", {v_.lo, v_.hi}}}}; }
 
  private:
   std::vector<double> c_;
@@ -157,6 +163,8 @@ class TabulatedFriction final : public FrictionLaw {
            std::to_string(s_.x().size()) + " points, " + fmt(s_.x().front()) + " <= I <= " +
            fmt(s_.x().back());
   }
+
+  LawParameters parameters() const override { return {"table", {{"mu_table_I", s_.x()}, {"mu_table_mu", s_.y()}}}; }
 
  private:
   detail::SteffenSpline s_;

@@ -18,9 +18,13 @@ Tensor<double> simple_shear(double gd) {
 }
 
 struct Laws {
-  std::unique_ptr<FrictionLaw> mu = make_jop(0.38, 0.64, 0.279);
-  std::unique_ptr<DilatancyLaw> Phi = make_linear_dilatancy(0.65, 0.3);
-  Constitutive of(Kind kind, double p_min) const { return {kind, mu.get(), Phi.get(), 1.0, 0.0, p_min}; }
+  std::shared_ptr<const FrictionLaw> mu = make_jop(0.38, 0.64, 0.279);
+  std::shared_ptr<const DilatancyLaw> Phi = make_linear_dilatancy(0.65, 0.3);
+  Constitutive of(Kind kind, double p_min) const {
+    Constitutive c;
+    c.kind = kind, c.friction = mu, c.dilatancy = Phi, c.p_min = p_min;
+    return c;
+  }
 };
 
 }  // namespace

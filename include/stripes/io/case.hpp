@@ -54,13 +54,13 @@ std::string option_sources();
 // source, then those a layer set that the command did not read, one per line.
 std::string resolved_options();
 
-// The module prefixes a case file may hold (a case can describe a whole study: options of modules
-// a command does not use are left alone, but keys under no known prefix are typos).
-const std::vector<std::string>& known_prefixes();
-
 // Throws InputError for the first option that nothing read and that belongs to one of `owned`
-// (the prefixes the running command reads) or to no known prefix at all. With solvers_pending,
-// options of PETSc solver objects not yet set up (…snes_, eps_, st_, ksp_, pc_ …) are not judged.
-void check_unused_options(const std::vector<std::string>& owned, bool solvers_pending);
+// (the prefixes the running command reads) or to none of `known_prefixes` (those of every command:
+// a case can describe a whole study, so options of commands other than this one are left alone,
+// but keys under no known prefix are typos). The caller passes both: the command registry
+// (src/apps) is their one source. With solvers_pending, options of PETSc solver objects not yet
+// set up (…snes_, eps_, st_, ksp_, pc_ …) are not judged.
+void check_unused_options(const std::vector<std::string>& owned, const std::vector<std::string>& known_prefixes,
+                          bool solvers_pending);
 
 }  // namespace stripes::io

@@ -34,6 +34,17 @@ inline std::string format_number(double x, int digits) {
   return s.str();
 }
 
+// f(): a value a factory builds (a law, a column); the factory's std::invalid_argument about its
+// parameters becomes an InputError "what: <message>".
+template <class F>
+auto built(const std::string& what, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(what + ": " + e.what());
+  }
+}
+
 inline constexpr int kExitInput = 2;
 inline constexpr int kExitNoSolution = 3;
 inline constexpr int kExitInternal = 4;

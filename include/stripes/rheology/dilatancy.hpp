@@ -21,6 +21,7 @@ class DilatancyLaw {
   virtual double inverse(double phi) const = 0;
   virtual Interval valid_range() const = 0;
   virtual std::string describe() const = 0;
+  virtual LawParameters parameters() const = 0;  ///< the law and its parameters, exactly as made
 };
 
 /// Phi(I) = phi_max - slope I on I in [0, phi_max / slope) — in practice [0, I_max] with

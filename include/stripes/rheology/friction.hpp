@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace stripes::rheology {
@@ -16,6 +17,15 @@ namespace stripes::rheology {
 /// Closed interval [lo, hi] of inertial numbers. hi may be +infinity (laws defined for all I >= lo).
 struct Interval {
   double lo, hi;
+};
+
+/// A law's parameters as a case names them (the -rheology_* keys of docs/cli.md, without the
+/// prefix): the law (the value of mu_law or phi_law) and each parameter's key with its value(s),
+/// exactly as the law was made. io writes a rheology block from these (stripes/io/rheology.hpp).
+struct LawParameters {
+  std::string law;                                                  ///< "jop", "poly", "linear", ...
+  std::vector<std::pair<std::string, std::vector<double>>> values;  ///< {"mu_s", {0.38}}, {"mu_range", {0, 1}}
+  bool operator==(const LawParameters&) const = default;
 };
 
 /// mu(I): effective friction as a function of the inertial number.
@@ -27,6 +37,7 @@ class FrictionLaw {
   virtual double d2mu(double I) const = 0;  ///< exact d^2 mu / dI^2
   virtual Interval valid_range() const = 0; ///< where the law is defined / trusted
   virtual std::string describe() const = 0; ///< one line with the parameters
+  virtual LawParameters parameters() const = 0;  ///< the law and its parameters, exactly as made
 };
 
 /// Jop, Forterre & Pouliquen, Nature 441, 727 (2006):

@@ -11,26 +11,19 @@
 #include <array>
 #include <stdexcept>
 
-#include "stripes/rheology/dilatancy.hpp"
 #include "stripes/rheology/dual.hpp"
-#include "stripes/rheology/friction.hpp"
+#include "stripes/rheology/rheology.hpp"
 
 namespace stripes::rheology {
-
-enum class Kind { newtonian, incompressible, compressible };
 
 template <class T>
 using Tensor = std::array<std::array<T, 3>, 3>;
 template <class T>
 using Vector = std::array<T, 3>;
 
-struct Constitutive {
+// What the stress laws evaluate: a constitutive model and its rheology (model::Physics is one).
+struct Constitutive : Rheology {
   Kind kind = Kind::newtonian;
-  const FrictionLaw* friction = nullptr;    // incompressible, compressible
-  const DilatancyLaw* dilatancy = nullptr;  // compressible
-  double eta = 1.0;                         // newtonian dynamic viscosity [ρ_s d sqrt(g d)]
-  double mu_b = 0.0;                        // bulk friction (compressible)
-  double p_min = 0.0;                       // P₀ [ρ_s g d]: I sees p + P₀ (incompressible, compressible)
 };
 
 // The effective confinement p + P₀ that sets I. P₀ = 0 returns p itself (not p + 0), so that the
