@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -129,6 +131,57 @@ TEST(Config, BadValues) {
       {"base " + jop + " -column_degreee 3", "", {"-column_degreee"}},
       {"base " + jop + " -flow_theta 26 -base_brnch x", "", {"-base_brnch"}},
   });
+}
+
+// Issue 18: the prefixes a case may hold for other commands were a list of their own, apart from the
+// command registry, and it lacked `stripes_` (dem stripes): `PETSC_OPTIONS=-stripes_n_max 3 stripes
+// rheology ...` was refused while `-dispersion_k_num 3` passed. Every key that any command's -help
+// lists may stand in PETSC_OPTIONS or a case file for a command that does not read its prefix.
+TEST(Config, EveryCommandsKeysMayStandInACaseOfAnother) {
+  const Out top = run("--help");
+  ASSERT_EQ(top.rc, 0) << top.text;
+  std::vector<std::string> commands;
+  {
+    std::istringstream in(top.text);
+    bool listing = false;
+    std::smatch m;
+    for (std::string l; std::getline(in, l);) {
+      if (l == "commands:") listing = true;
+      else if (listing && l.empty()) break;
+      else if (listing && std::regex_search(l, m, std::regex("^  ([a-z]+(?: [a-z]+)?)  "))) commands.push_back(m[1]);
+    }
+  }
+  ASSERT_GE(commands.size(), 13u) << top.text;
+  std::map<std::string, std::vector<std::string>> keys;  // command -> the keys its -help lists
+  for (const std::string& c : commands) {
+    const Out h = run(c + " -help");
+    ASSERT_EQ(h.rc, 0) << c << h.text;
+    std::istringstream in(h.text);
+    std::smatch m;
+    for (std::string l; std::getline(in, l);)
+      if (std::regex_search(l, m, std::regex("^  (-[A-Za-z][A-Za-z0-9_]*) <"))) keys[c].push_back(m[1]);
+    EXPECT_FALSE(keys[c].empty()) << c << h.text;
+  }
+  auto prefix = [](const std::string& key) { return key.substr(0, key.find('_') + 1); };  // "-dem_", "-output"
+  for (const std::string target : {"rheology", "base"}) {
+    std::set<std::string> own, used;
+    for (const std::string& k : keys[target]) own.insert(prefix(k));
+    std::string env;  // one key of every other prefix
+    for (const auto& [c, ks] : keys)
+      for (const std::string& k : ks)
+        if (!own.count(prefix(k)) && used.insert(prefix(k)).second) env += " " + k + " 3";
+    EXPECT_NE(env.find(" -stripes_"), std::string::npos) << env;
+    EXPECT_NE(env.find(" -dispersion_"), std::string::npos) << env;
+    const Out o = run_in(tmpdir(), "PETSC_OPTIONS='" + env + "'", target + " " + jop + " -dry_run");
+    EXPECT_EQ(o.rc, 0) << target << ":" << env << "\n" << o.text;
+  }
+  const std::string with = write_case("with_stripes.yaml", text_of(jop) + "stripes:\n  n_max: 3\n");
+  Out o = run_in(tmpdir(), "", "rheology " + with + " -dry_run");
+  EXPECT_EQ(o.rc, 0) << o.text;
+  // a prefix no command reads is still a typo
+  o = run_in(tmpdir(), "PETSC_OPTIONS='-stripez_n_max 3'", "rheology " + jop + " -dry_run");
+  EXPECT_EQ(o.rc, 2) << o.text;
+  EXPECT_NE(o.text.find("-stripez_n_max"), std::string::npos) << o.text;
 }
 
 TEST(Config, SubnormalIsANumber) {
