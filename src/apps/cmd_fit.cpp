@@ -187,7 +187,7 @@ int fit_fn(Context& ctx) {
     for (int i = 0; i < x.q.size(); ++i) y << " " << x.names[i] << " = " << x.q[i] << " +- " << std::sqrt(x.cov(i, i));
     y << "; chi2/dof " << x.chi2_dof << "; I in [" << x.I_min << ", " << x.I_max << "]\n";
   }
-  io::write_rheology(y, law, 10);
+  io::write_rheology(y, law, 10);  // ten significant digits, as the fit has always written (shipped cases)
   std::ofstream(yaml) << y.str();
   std::printf("%s", y.str().c_str());
   std::printf("wrote %s and %s\n", ctx.output_path.c_str(), yaml.c_str());
