@@ -57,7 +57,7 @@ endfunction()
 stripes_pure_module(rheology)
 stripes_pure_module(column)
 
-set(STRIPES_PETSC_MODULES model base stability dem cg fit io)
+set(STRIPES_PETSC_MODULES model base stability study dem cg fit io)
 set(petsc_srcs ${CMAKE_BINARY_DIR}/generated/revision.cpp)
 foreach(m IN LISTS STRIPES_PETSC_MODULES)
   file(GLOB s CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${m}/*.cpp)

@@ -76,19 +76,13 @@ std::vector<int> resolutions(const std::vector<double>& v, const std::string& op
   return out;
 }
 
-// The verdict at n, certified against the first non-nested resolution >= 3n/4 (no refinement).
-std::unique_ptr<stability::Ladder> pair_ladder(const Problem& p, Discretization d, int n) {
-  const int check = stability::next_non_nested(n, std::max(8, (3 * n) / 4));
-  auto make = [&p, d](int degree) {
-    auto lv = std::make_unique<stability::Level>();
-    lv->degree = degree;
-    Solved s = solve_on(p, column::Column(degree, p.physics.depth, d.map, d.method));
-    lv->model = std::move(s.model);
-    lv->q0 = s.base.q;
-    lv->tangent = std::make_unique<model::Tangent>(*lv->model, lv->q0);
-    return lv;
-  };
-  return std::make_unique<stability::Ladder>(make, std::vector<int>{check, n});
+// The verdict at n on d, certified against the first non-nested resolution >= 3n/4 (no refinement).
+int check_degree(int n) { return stability::next_non_nested(n, std::max(8, (3 * n) / 4)); }
+std::unique_ptr<study::FlowProblem> pair_problem(const Problem& p, Discretization d, int n) {
+  stability::DispersionSettings ds;
+  ds.auto_refine = false;
+  Problem at{p.physics, p.branch, solve_on(p, column::Column(n, p.physics.depth, d.map, d.method))};
+  return std::make_unique<study::FlowProblem>(std::move(at), std::vector<int>{check_degree(n), n}, ds);
 }
 
 template <class F>
@@ -152,12 +146,10 @@ Settings read_settings(const Context& ctx, const Problem& p) {
 
 std::vector<Row> bench_one(const Problem& p, const Settings& s, Discretization d, int n, const std::vector<cplx>& ref) {
   std::vector<Row> rows;
-  const auto ladder = pair_ladder(p, d, n);
-  const auto& lv = ladder->level(1);
-  ladder->level(0);
-  stability::DispersionSettings ds;
-  ds.auto_refine = false;
-  const stability::Dispersion disp(*ladder, ds);
+  const auto pair = pair_problem(p, d, n);
+  const auto& lv = pair->ladder().level(1);
+  pair->ladder().level(0);
+  const stability::Dispersion& disp = pair->dispersion();
   stability::SlepcSettings st = s.st;
   if (st.nev == 0) st.nev = p.physics.kind == model::Kind::compressible ? n + 8 : 8;
   for (std::size_t i = 0; i < s.k.size(); ++i) {
@@ -344,13 +336,17 @@ int run(Context& ctx) {
 
   // The reference: Chebyshev on the case's map at a high degree, certified by the verdict logic.
   const column::Map ref_map = p.main.model->column().map();
-  const auto rl = pair_ladder(p, {column::Method::chebyshev, ref_map}, s.reference);
-  stability::DispersionSettings ds;
-  ds.auto_refine = false;
-  const stability::Dispersion rd(*rl, ds);
+  std::unique_ptr<study::FlowProblem> rp;
+  try {
+    rp = pair_problem(p, {column::Method::chebyshev, ref_map}, s.reference);
+  } catch (const std::exception&) {
+    // Reported below as the verdict logic reports a level it cannot build: unresolved at every k.
+  }
   std::vector<cplx> ref, ref_check;
   for (double k : s.k) {
-    const auto pt = rd.at(0.0, k);
+    stability::Point pt;
+    if (rp) pt = rp->dispersion().at(0.0, k);
+    else pt.reason = stability::Reason::error;
     if (!pt.converged)
       throw io::NoSolution("bench accuracy: the reference (Chebyshev, degree " + std::to_string(s.reference) +
                            ") is not converged at k = " + io::format_number(k, 6) + " (" + verdict_words(pt) +
@@ -378,7 +374,7 @@ int run(Context& ctx) {
   for (double k : s.k) std::printf(" %g", k);
   std::printf("; one process, fastest of %d repeats\n", s.repeat);
   std::printf("reference: Chebyshev degree %d, %s map, certified by the verdict logic (check degree %d):\n", s.reference,
-              column::map_name(ref_map).c_str(), rl->degree(0));
+              column::map_name(ref_map).c_str(), check_degree(s.reference));
   for (std::size_t i = 0; i < s.k.size(); ++i)
     std::printf("  k = %-8g sigma = %.14f %+.14fi  (check moves it by %.1e relative)\n", s.k[i], ref[i].real(), ref[i].imag(),
                 std::abs(ref[i] - ref_check[i]) / std::abs(ref[i]));

@@ -120,12 +120,13 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
 }
 
 int run(Context& ctx) {
-  Problem p = read_problem(ctx);
-  SweepOptions s = read_sweep(ctx, p);
+  Problem flow = read_problem(ctx);
+  SweepOptions s = read_sweep(ctx, flow);
   ctx.check_options(false);
   if (ctx.help) return 0;
-  make_ladder(p, s.spectral);
-  stability::Dispersion d(*s.spectral.ladder, s.spectral.settings);
+  const study::FlowProblem fp(std::move(flow), s.spectral.degrees, s.spectral.settings);
+  const Problem& p = fp.flow();
+  const stability::Dispersion& d = fp.dispersion();
   const SweepResult r = run_sweep(ctx, d, s);
   const auto sm = stability::summarise(r.points);
 

@@ -21,34 +21,9 @@ using stability::Verdict;
 
 constexpr double kDeg = M_PI / 180.0;
 
-// The problem and its ladder at one angle; the ladder's factory refers to `p`, so both live
-// together on the heap.
-struct AtAngle {
-  Problem p;
-  Spectral s;
-  std::unique_ptr<stability::Dispersion> d;
-};
-
 // depth <= 0: the case's own.
-std::shared_ptr<AtAngle> at_angle(const Problem& p0, const Spectral& s0, double theta_deg, double depth = 0) {
-  auto h = std::make_shared<AtAngle>();
-  auto& p = h->p;
-  p.physics = p0.physics;
-  p.physics.theta = theta_deg * kDeg;
-  if (depth > 0) p.physics.depth = depth;
-  // The case's branch by its sign (the index of a root may change with the angle).
-  const bool rising = p0.branch.chosen < 0 || p0.branch.roots[p0.branch.chosen].dmu > 0;
-  p.branch = base::select_branch(p.physics, rising ? "rising" : "falling");
-  base::set_incompressible_density(p.physics, p.branch);
-  const auto& c0 = p0.main.model->column();
-  p.main.model = std::make_unique<model::ColumnModel>(
-      p.physics, depth > 0 ? column::Column(c0.degree(), depth, c0.map(), c0.method()) : c0);
-  p.main.base = base::steady_state(*p.main.model, p.branch);
-  h->s.degrees = s0.degrees;
-  h->s.settings = s0.settings;
-  make_ladder(p, h->s);
-  h->d = std::make_unique<stability::Dispersion>(*h->s.ladder, h->s.settings);
-  return h;
+std::shared_ptr<const study::FlowProblem> at_angle(const Problem& p0, const Spectral& s0, double theta_deg, double depth = 0) {
+  return std::make_shared<const study::FlowProblem>(study::flow_at(p0, theta_deg * kDeg, depth), s0.degrees, s0.settings);
 }
 
 struct Opts {
@@ -133,7 +108,7 @@ void write_points(io::H5File& f, const std::string& g, const std::vector<stabili
   f.write(g + "/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
 }
 
-void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, const AtAngle& c,
+void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, const study::FlowProblem& c,
               const stability::Quantised& q, double theta_w, const stability::Branches& br, const stability::ModeLocation& where_c,
               const stability::Oblique& ob, const std::vector<NeutralPoint>& neutral, const Tail& tail) {
   io::H5File f(ctx.output_path, io::H5File::Mode::create);
@@ -178,14 +153,14 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.attr("/onset", "flat_tol", op.onset.flat_tol);
   f.attr("/onset", "k_c_lo_open", static_cast<long long>(r.lo_open));
   f.attr("/onset", "k_c_hi_open", static_cast<long long>(r.hi_open));
-  f.attr("/onset", "lambda_c_over_h", 2 * M_PI / (r.k_c * c.p.physics.depth));
+  f.attr("/onset", "lambda_c_over_h", 2 * M_PI / (r.k_c * c.physics().depth));
   f.attr("/onset", "verdict_at_theta_c", stability::verdict_name(r.at_c.verdict));
   f.attr("/onset", "width", op.width);
   f.attr("/onset", "n_nearest", static_cast<long long>(q.n_nearest));
   f.attr("/onset", "n_first", static_cast<long long>(q.n_first));
   f.attr("/onset", "n_first_growth", q.growth_first);
   f.attr("/onset", "n_first_theta", theta_w);
-  f.attr("/onset", "model", model::kind_name(c.p.physics.kind));
+  f.attr("/onset", "model", model::kind_name(c.physics().kind));
   f.attr("/onset", "surface_depth", op.branches.surface_depth);
   f.attr("/onset", "centroid_velocity", where_c.velocity.centroid);
   f.attr("/onset", "top_fraction_velocity", where_c.velocity.top_fraction);
@@ -262,7 +237,7 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
     f.write("/onset/neutral/k_c", nk, "1/d", "its k_c");
     f.write("/onset/neutral/lambda_c_over_h", nl, "1", "2 pi / (k_c h)");
   }
-  write_base(f, c.p);  // at theta_c
+  write_base(f, c.flow());  // at theta_c
   f.commit();
 }
 
@@ -314,7 +289,7 @@ int run(Context& ctx) {
 
   auto at = [&](double deg) {
     const auto h = at_angle(p, op.spectral, deg);
-    return std::shared_ptr<const stability::Dispersion>(h, h->d.get());
+    return std::shared_ptr<const stability::Dispersion>(h, &h->dispersion());
   };
   const stability::Onset r = stability::find_onset(at, op.theta_min, op.theta_max, os);
   const Tail tail = short_wave_tail(p, r, op.theta_min);
@@ -322,30 +297,30 @@ int run(Context& ctx) {
   // The width's modes are compared a little above θ_c; where no steady flow exists there (θ_c just
   // below the angle where tan θ reaches the top of μ(I)), at the bracket's unstable end instead.
   double theta_w = r.theta_c + op.width_dtheta;
-  std::shared_ptr<AtAngle> above;
+  std::shared_ptr<const study::FlowProblem> above;
   try {
     above = at_angle(p, op.spectral, theta_w);
   } catch (const io::NoSolution&) {
     theta_w = r.hi;
     above = at_angle(p, op.spectral, theta_w);
   }
-  const auto q = stability::quantise(*above->d, r.k_c, op.width, op.width_span);
+  const auto q = stability::quantise(above->dispersion(), r.k_c, op.width, op.width_span);
   stability::Branches br;
   if (op.branches.ranks > 0) br = stability::find_branches(at, op.theta_min, op.theta_max, op.branches);
   stability::ModeLocation where_c;
   try {
-    where_c = stability::locate_point(*at_c->d, at_c->d->at(0.0, r.k_c), op.branches.surface_depth);
+    where_c = stability::locate_point(at_c->dispersion(), at_c->dispersion().at(0.0, r.k_c), op.branches.surface_depth);
   } catch (const std::invalid_argument&) {
     // no candidate at k_c: the location stays NaN
   }
-  const auto ob = stability::oblique(*at_c->d, r.k_c, r.at_c.growth, op.oblique_kx);
+  const auto ob = stability::oblique(at_c->dispersion(), r.k_c, r.at_c.growth, op.oblique_kx);
   std::vector<NeutralPoint> neutral;
   for (double hd : op.depths) {
     NeutralPoint n{hd};
     try {
       auto at_h = [&](double deg) {
         const auto hh = at_angle(p, op.spectral, deg, hd);
-        return std::shared_ptr<const stability::Dispersion>(hh, hh->d.get());
+        return std::shared_ptr<const stability::Dispersion>(hh, &hh->dispersion());
       };
       const auto rn = stability::find_onset(at_h, op.theta_min, op.theta_max, os);
       n.theta_c = rn.theta_c, n.k_c = rn.k_c;

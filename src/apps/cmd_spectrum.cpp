@@ -55,7 +55,7 @@ void print_level(const stability::Spectrum& sp, int show) {
 }
 
 int run(Context& ctx) {
-  Problem p = read_problem(ctx);
+  Problem flow = read_problem(ctx);
   Spectral s;
   double kx, ky;
   int show, vectors;
@@ -65,13 +65,14 @@ int run(Context& ctx) {
     ky = o.real("-k", "cross-slope wavenumber k_y [1/d]", 1.0, io::wavenumber(2));
     show = static_cast<int>(o.integer("-show", "eigenvalues printed per resolution, rightmost first", 12, io::int_in(0, 100000)));
     vectors = static_cast<int>(o.integer("-vectors", "eigenvectors stored: the leading few physical eigenvalues", 4, io::int_in(0, 100)));
-    read_spectral(o, "spectrum_", p, s);
+    read_spectral(o, "spectrum_", flow, s);
     o.end();
   }
   ctx.check_options(false);
   if (ctx.help) return 0;
-  make_ladder(p, s);
-  stability::Dispersion d(*s.ladder, s.settings);
+  const study::FlowProblem fp(std::move(flow), s.degrees, s.settings);
+  const Problem& p = fp.flow();
+  const stability::Dispersion& d = fp.dispersion();
   std::vector<stability::Spectrum> levels;
   const stability::Point pt = d.at(kx, ky, &levels);
   if (ctx.rank != 0) return 0;
@@ -116,7 +117,7 @@ int run(Context& ctx) {
       q.sigma = e.sigma;
       q.degree = sp.degree;
       const auto lv = static_cast<int>(std::find(s.degrees.begin(), s.degrees.end(), sp.degree) - s.degrees.begin());
-      write_mode(f, "/spectrum/modes/" + std::to_string(stored), *s.ladder->level(lv).tangent, kx, ky, d.mode(q), true);
+      write_mode(f, "/spectrum/modes/" + std::to_string(stored), *fp.ladder().level(lv).tangent, kx, ky, d.mode(q), true);
       ++stored;
     }
   }

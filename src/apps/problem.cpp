@@ -9,33 +9,20 @@
 namespace stripes::apps {
 
 Problem read_problem(const Context& ctx) {
-  Problem p;
-  p.physics = model::read_physics(ctx.comm);
-  column::Column col = model::read_column(ctx.comm, p.physics);
+  model::Physics physics = model::read_physics(ctx.comm);
+  column::Column col = model::read_column(ctx.comm, physics);
   std::string branch;
   {
     io::Options o(ctx.comm, "base_", "Base state");
     branch = o.string("-branch", "root of mu(I) = tan(theta): rising (mu' > 0), falling (mu' < 0), or a root index", "rising");
     o.end();
   }
-  if (ctx.help) return p;
-  p.branch = base::select_branch(p.physics, branch);
-  base::set_incompressible_density(p.physics, p.branch);
-  p.main.model = std::make_unique<model::ColumnModel>(p.physics, col);
-  p.main.base = base::steady_state(*p.main.model, p.branch);
-  return p;
-}
-
-Solved solve_on(const Problem& p, column::Column col) {
-  Solved s;
-  s.model = std::make_unique<model::ColumnModel>(p.physics, std::move(col));
-  s.base = base::steady_state(*s.model, p.branch);
-  return s;
-}
-
-Solved solve_at_degree(const Problem& p, int degree) {
-  const auto& c = p.main.model->column();
-  return solve_on(p, column::Column(degree, p.physics.depth, c.map(), c.method()));
+  if (ctx.help) {
+    Problem p;
+    p.physics = std::move(physics);
+    return p;
+  }
+  return study::solve_flow(std::move(physics), branch, std::move(col));
 }
 
 void print_base(const Problem& p) {

@@ -52,25 +52,6 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
   s.degrees = st.auto_refine ? stability::degree_ladder(n, check, max_degree, 1.25) : std::vector<int>{check, n};
 }
 
-void make_ladder(Problem& p, Spectral& s) {
-  const int main_degree = s.degrees.at(1);
-  auto make = [&p, main_degree](int degree) {
-    auto lv = std::make_unique<stability::Level>();
-    lv->degree = degree;
-    if (degree == main_degree) {
-      lv->model = std::make_unique<model::ColumnModel>(*p.main.model);
-      lv->q0 = p.main.base.q;
-    } else {
-      Solved at = solve_at_degree(p, degree);
-      lv->model = std::move(at.model);
-      lv->q0 = at.base.q;
-    }
-    lv->tangent = std::make_unique<model::Tangent>(*lv->model, lv->q0);
-    return lv;
-  };
-  s.ladder = std::make_unique<stability::Ladder>(make, s.degrees);
-}
-
 std::string verdict_words(const stability::Point& pt) {
   std::string w = stability::verdict_name(pt.verdict);
   if (pt.reason != stability::Reason::none) w += " (" + stability::reason_text(pt.reason) + ")";

@@ -1,7 +1,7 @@
 #pragma once
-// What `dispersion`, `spectrum` (and later `onset`) share: the resolution ladder of a problem, the
-// classification and verdict tolerances, read under one prefix.
-#include <memory>
+// What `dispersion`, `spectrum` and `onset` share: the resolution ladder of a problem, the
+// classification and verdict tolerances, read under one prefix (the ladder itself:
+// study::FlowProblem).
 #include <string>
 
 #include "command.hpp"
@@ -14,14 +14,11 @@ namespace stripes::apps {
 struct Spectral {
   std::vector<int> degrees;  // the ladder: check, main, raised...
   stability::DispersionSettings settings;
-  std::unique_ptr<stability::Ladder> ladder;  // level 1 reuses the problem's base state
 };
 
 // Reads -<prefix>check_degree, -<prefix>max_degree, -<prefix>auto and the tolerances from the open
-// block `o` (prefix e.g. "dispersion_"); the ladder is built after options are checked (make_ladder).
+// block `o` (prefix e.g. "dispersion_"); the ladder is built after options are checked.
 void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, Spectral& s);
-// The ladder over p (the main level takes p's solved base state; the others solve their own).
-void make_ladder(Problem& p, Spectral& s);
 // "stable" / "unstable" / ... with the reason when there is one.
 std::string verdict_words(const stability::Point& pt);
 

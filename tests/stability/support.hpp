@@ -2,13 +2,14 @@
 #include <memory>
 
 #include "../model/fixtures.hpp"
-#include "stripes/base/base_state.hpp"
 #include "stripes/stability/dispersion.hpp"
 #include "stripes/stability/solvers.hpp"
+#include "stripes/study/flow_problem.hpp"
 
 namespace stripes::test {
 
-// A model with its base state solved by SNES, and its tangent.
+// A model with its base state solved as the commands solve it (study::solve_flow, rising branch),
+// and its tangent.
 struct Solved {
   model::Physics ph;
   std::unique_ptr<model::ColumnModel> m;
@@ -18,15 +19,12 @@ struct Solved {
 
 inline Solved solved(model::Physics ph, int degree, column::Map map,
                      column::Method method = column::Method::chebyshev) {
+  const double depth = ph.depth;
+  study::SteadyFlow f = study::solve_flow(std::move(ph), "rising", column::Column(degree, depth, map, method));
   Solved s;
-  base::Branch br;
-  if (ph.kind != model::Kind::newtonian) {
-    br = base::select_branch(ph, "rising");
-    base::set_incompressible_density(ph, br);
-  }
-  s.ph = ph;
-  s.m = std::make_unique<model::ColumnModel>(ph, column::Column(degree, ph.depth, map, method));
-  s.base = base::solve(*s.m, base::initial_guess(*s.m, br));
+  s.ph = std::move(f.physics);
+  s.m = std::move(f.main.model);
+  s.base = std::move(f.main.base);
   s.t = std::make_unique<model::Tangent>(*s.m, s.base.q);
   return s;
 }
@@ -44,32 +42,25 @@ inline std::vector<stability::Eigenpair> qz(const Solved& s, double kx, double k
   return stability::solve_dense_qz(stability::operators(*s.t, kx, ky), true);
 }
 
-// A resolution ladder over ph (base state solved at each degree on first use), and verdict settings
-// with the local criteria at the base state's I_theta.
+// The stability problem over ph as the commands build it (study::FlowProblem): main column at
+// degrees[1], the other levels solved on first use.
 struct Verdicts {
-  std::unique_ptr<stability::Ladder> ladder;
+  std::unique_ptr<study::FlowProblem> problem;
+  const stability::Ladder* ladder = nullptr;
   stability::DispersionSettings settings;
-  std::unique_ptr<stability::Dispersion> d;
+  const stability::Dispersion* d = nullptr;
 };
 
 inline Verdicts verdicts(model::Physics ph, std::vector<int> degrees, column::Map map = column::Map::sqrt_surface,
-                         const std::string& branch = "rising") {
+                         const std::string& branch = "rising", stability::DispersionSettings settings = {}) {
+  const double depth = ph.depth;
+  column::Column col(degrees.at(1), depth, map);
   Verdicts v;
-  base::Branch br;
-  if (ph.kind != model::Kind::newtonian) {
-    br = base::select_branch(ph, branch);
-    base::set_incompressible_density(ph, br);
-  }
-  auto make = [ph, br, map](int degree) {
-    auto lv = std::make_unique<stability::Level>();
-    lv->degree = degree;
-    lv->model = std::make_unique<model::ColumnModel>(ph, column::Column(degree, ph.depth, map));
-    lv->q0 = base::solve(*lv->model, base::initial_guess(*lv->model, br)).q;
-    lv->tangent = std::make_unique<model::Tangent>(*lv->model, lv->q0);
-    return lv;
-  };
-  v.ladder = std::make_unique<stability::Ladder>(make, std::move(degrees));
-  v.d = std::make_unique<stability::Dispersion>(*v.ladder, v.settings);
+  v.problem = std::make_unique<study::FlowProblem>(study::solve_flow(std::move(ph), branch, std::move(col)),
+                                                   std::move(degrees), settings);
+  v.ladder = &v.problem->ladder();
+  v.settings = settings;
+  v.d = &v.problem->dispersion();
   return v;
 }
 

@@ -24,7 +24,7 @@ const std::vector<int> kDegrees{25, 32, 41, 52};
 stability::DispersionAt dense_c_at() {
   return [](double theta_deg) {
     auto v = std::make_shared<test::Verdicts>(test::verdicts(test::dense_c(theta_deg), kDegrees));
-    return std::shared_ptr<const stability::Dispersion>(v, v->d.get());
+    return std::shared_ptr<const stability::Dispersion>(v, v->d);
   };
 }
 
@@ -39,12 +39,11 @@ stability::OnsetSettings small() {
 // (the stripe mode's band near its onset): every angle there is decided.
 stability::DispersionAt certified_at() {
   return [](double theta_deg) {
-    auto v = std::make_shared<test::Verdicts>(
-        test::verdicts(test::dense_c(theta_deg), stability::degree_ladder(32, 25, 140)));
-    auto st = v->settings;
+    stability::DispersionSettings st;
     st.climb_for_digits = false;
-    v->d = std::make_unique<stability::Dispersion>(*v->ladder, st);
-    return std::shared_ptr<const stability::Dispersion>(v, v->d.get());
+    auto v = std::make_shared<test::Verdicts>(test::verdicts(test::dense_c(theta_deg), stability::degree_ladder(32, 25, 140),
+                                                             column::Map::sqrt_surface, "rising", st));
+    return std::shared_ptr<const stability::Dispersion>(v, v->d);
   };
 }
 
@@ -216,7 +215,7 @@ TEST(Onset, RefusesIllPosedBeforeUnstable) {
     ph.dilatancy = rheology::make_quadratic_dilatancy(0.6, -0.12, 0.01, {0.0, 3.0});
     auto v = std::make_shared<test::Verdicts>(
         test::verdicts(ph, ladder, column::Map::sqrt_surface, theta_deg < swap ? "rising" : "falling"));
-    return std::shared_ptr<const stability::Dispersion>(v, v->d.get());
+    return std::shared_ptr<const stability::Dispersion>(v, v->d);
   };
   stability::OnsetSettings s;
   s.k_min = 0.1, s.k_max = 1.0, s.k_grid = 2, s.theta_tol = 0.05;
