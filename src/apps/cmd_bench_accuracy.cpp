@@ -76,13 +76,12 @@ std::vector<int> resolutions(const std::vector<double>& v, const std::string& op
   return out;
 }
 
-// The verdict at n on d, certified against the first non-nested resolution >= 3n/4 (no refinement).
-int check_degree(int n) { return stability::next_non_nested(n, std::max(8, (3 * n) / 4)); }
+// The verdict at n on d, certified against the default check level (no refinement).
 std::unique_ptr<study::FlowProblem> pair_problem(const Problem& p, Discretization d, int n) {
   stability::DispersionSettings ds;
   ds.auto_refine = false;
   Problem at{p.physics, p.branch, solve_on(p, column::Column(n, p.physics.depth, d.map, d.method))};
-  return std::make_unique<study::FlowProblem>(std::move(at), std::vector<int>{check_degree(n), n}, ds);
+  return std::make_unique<study::FlowProblem>(std::move(at), std::vector<int>{study::check_degree(n), n}, ds);
 }
 
 template <class F>
@@ -374,7 +373,7 @@ int run(Context& ctx) {
   for (double k : s.k) std::printf(" %g", k);
   std::printf("; one process, fastest of %d repeats\n", s.repeat);
   std::printf("reference: Chebyshev degree %d, %s map, certified by the verdict logic (check degree %d):\n", s.reference,
-              column::map_name(ref_map).c_str(), check_degree(s.reference));
+              column::map_name(ref_map).c_str(), study::check_degree(s.reference));
   for (std::size_t i = 0; i < s.k.size(); ++i)
     std::printf("  k = %-8g sigma = %.14f %+.14fi  (check moves it by %.1e relative)\n", s.k[i], ref[i].real(), ref[i].imag(),
                 std::abs(ref[i] - ref_check[i]) / std::abs(ref[i]));

@@ -7,7 +7,7 @@ namespace stripes::apps {
 
 void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, Spectral& s) {
   const int n = p.main.model ? p.main.model->column().degree() : 32;
-  const int def_check = stability::next_non_nested(n, std::max(8, (3 * n) / 4));
+  const int def_check = study::check_degree(n);
   const auto check = static_cast<int>(o.integer(
       "-check_degree", "column degree of the resolution check (default: the first degree >= 3n/4 non-nested with n)",
       def_check, io::int_in(4, 400)));

@@ -1,5 +1,7 @@
 #include "stripes/study/flow_problem.hpp"
 
+#include <algorithm>
+
 namespace stripes::study {
 
 SteadyFlow solve_flow(model::Physics physics, const std::string& branch, column::Column col) {
@@ -32,6 +34,8 @@ SteadyFlow flow_at(const SteadyFlow& f, double theta, double depth) {
   return solve_flow(std::move(ph), rising ? "rising" : "falling",
                     depth > 0 ? column::Column(c.degree(), depth, c.map(), c.method()) : c);
 }
+
+int check_degree(int n) { return stability::next_non_nested(n, std::max(8, (3 * n) / 4)); }
 
 FlowProblem::FlowProblem(SteadyFlow flow, std::vector<int> degrees, stability::DispersionSettings settings)
     : flow_(std::move(flow)),

@@ -38,6 +38,9 @@ Solved solve_at_degree(const SteadyFlow& f, int degree);
 // on the root of the same sign (a root's index may change with the angle).
 SteadyFlow flow_at(const SteadyFlow& f, double theta, double depth = 0);
 
+// The default check level of main degree n: the first degree >= 3n/4 non-nested with n.
+int check_degree(int n);
+
 class FlowProblem {
  public:
   // degrees: the ladder (check, main, raised...); the main column's degree reuses its base state.
