@@ -7,7 +7,7 @@ namespace stripes::apps {
 
 void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, Spectral& s) {
   const int n = p.main.model ? p.main.model->column().degree() : 32;
-  const int def_check = stability::next_non_nested(n, std::max(8, (3 * n) / 4));
+  const int def_check = study::check_degree(n);
   const auto check = static_cast<int>(o.integer(
       "-check_degree", "column degree of the resolution check (default: the first degree >= 3n/4 non-nested with n)",
       def_check, io::int_in(4, 400)));
@@ -50,25 +50,6 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
                          " (nested grids let a discretised continuous spectrum pass the check); expected a degree "
                          "coprime with it, not both odd, e.g. " + std::to_string(def_check));
   s.degrees = st.auto_refine ? stability::degree_ladder(n, check, max_degree, 1.25) : std::vector<int>{check, n};
-}
-
-void make_ladder(Problem& p, Spectral& s) {
-  const int main_degree = s.degrees.at(1);
-  auto make = [&p, main_degree](int degree) {
-    auto lv = std::make_unique<stability::Level>();
-    lv->degree = degree;
-    if (degree == main_degree) {
-      lv->model = std::make_unique<model::ColumnModel>(*p.main.model);
-      lv->q0 = p.main.base.q;
-    } else {
-      Solved at = solve_at_degree(p, degree);
-      lv->model = std::move(at.model);
-      lv->q0 = at.base.q;
-    }
-    lv->tangent = std::make_unique<model::Tangent>(*lv->model, lv->q0);
-    return lv;
-  };
-  s.ladder = std::make_unique<stability::Ladder>(make, s.degrees);
 }
 
 std::string verdict_words(const stability::Point& pt) {
