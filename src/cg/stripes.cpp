@@ -173,19 +173,54 @@ StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s) {
   return r;
 }
 
+Trend trend(const std::vector<double>& t, const std::vector<double>& y, double t_from, double t_to) {
+  double n = 0, mt = 0, my = 0, lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < t.size() && i < y.size(); ++i)
+    if (t[i] >= t_from && t[i] <= t_to) n += 1, mt += t[i], my += y[i], lo = std::min(lo, t[i]), hi = std::max(hi, t[i]);
+  if (n < 3) throw std::invalid_argument("stripes: fewer than three series samples in the window");
+  mt /= n, my /= n;
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < t.size() && i < y.size(); ++i)
+    if (t[i] >= t_from && t[i] <= t_to) sxx += (t[i] - mt) * (t[i] - mt), sxy += (t[i] - mt) * (y[i] - my);
+  const double slope = sxy / sxx;
+  double rss = 0;
+  for (std::size_t i = 0; i < t.size() && i < y.size(); ++i)
+    if (t[i] >= t_from && t[i] <= t_to) {
+      const double r = y[i] - my - slope * (t[i] - mt);
+      rss += r * r;
+    }
+  Trend tr;
+  tr.change = slope * (hi - lo);
+  tr.error = std::sqrt(rss / (n - 2) / sxx) * (hi - lo);
+  tr.mean = my;
+  return tr;
+}
+
 std::string flow_state(const std::vector<double>& t, const std::vector<double>& u, double t_from, double t_to,
                        double tolerance, double* relative_change) {
-  double n = 0, mt = 0, mu = 0, lo = 1e300, hi = -1e300;
-  for (std::size_t i = 0; i < t.size() && i < u.size(); ++i)
-    if (t[i] >= t_from && t[i] <= t_to) n += 1, mt += t[i], mu += u[i], lo = std::min(lo, t[i]), hi = std::max(hi, t[i]);
-  if (n < 3) throw std::invalid_argument("stripes: fewer than three series samples in the window");
-  mt /= n, mu /= n;
-  double sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < t.size() && i < u.size(); ++i)
-    if (t[i] >= t_from && t[i] <= t_to) sxx += (t[i] - mt) * (t[i] - mt), sxy += (t[i] - mt) * (u[i] - mu);
-  const double rel = mu != 0 ? sxy / sxx * (hi - lo) / std::fabs(mu) : 0.0;
+  const Trend tr = trend(t, u, t_from, t_to);
+  const double rel = tr.mean != 0 ? tr.change / std::fabs(tr.mean) : 0.0;
   if (relative_change) *relative_change = rel;
   return rel > tolerance ? "accelerating" : rel < -tolerance ? "decelerating" : "steady";
+}
+
+FlowVerdict classify_flow(const std::vector<double>& t, const std::vector<double>& u, const std::vector<BulkSeries>& bulk,
+                          double t_end, const FlowRule& rule) {
+  const double from = t_end - rule.window;
+  FlowVerdict v;
+  v.state = flow_state(t, u, from, t_end, rule.tolerance, &v.relative_change);
+  v.mean_velocity = trend(t, u, from, t_end).mean;
+  if (v.mean_velocity < rule.arrest_velocity) {
+    v.state = "arrested";
+    return v;
+  }
+  if (v.state != "steady") return v;
+  for (const auto& b : bulk) {
+    const Trend tr = trend(b.t, b.value, from, t_end);
+    if (std::fabs(tr.change) > rule.trend_sigmas * tr.error) v.trending += (v.trending.empty() ? "" : ",") + b.name;
+  }
+  if (!v.trending.empty()) v.state = "unsteady";
+  return v;
 }
 
 }  // namespace stripes::cg

@@ -159,6 +159,47 @@ TEST(Stripes, FlowStateFollowsTheMeanVelocity) {
   EXPECT_EQ(flow_state(t, down, 0, 100, 0.05, &rel), "decelerating");
 }
 
+// The rule of docs/dem.md written before the steady-range runs, over the last 100 time units: a
+// velocity that changes by 1 % is steady, by 3 % accelerating or decelerating, one of 0.005 arrested;
+// a steady velocity with a bulk field drifting by far more than its noise is unsteady, and with the
+// same field's drift buried in its noise steady. The trend's standard error is that of least squares.
+TEST(Stripes, FlowRuleOfTheSteadyRange) {
+  using stripes::cg::BulkSeries;
+  using stripes::cg::classify_flow;
+  std::vector<double> t, steady, up, down, stopped;
+  for (int i = 0; i <= 400; ++i) {
+    const double ti = 600 + i;  // the run ends at t = 1000; samples before the window do not count
+    t.push_back(ti);
+    const double s = (ti - 900) / 100;  // 0 … 1 over the window
+    steady.push_back(3.0 * (1 + 0.01 * s) + (ti < 900 ? 5.0 : 0.0));
+    up.push_back(3.0 * (1 + 0.03 * s));
+    down.push_back(3.0 * (1 - 0.03 * s));
+    stopped.push_back(0.005);
+  }
+  EXPECT_EQ(classify_flow(t, steady, {}, 1000).state, "steady");
+  EXPECT_NEAR(classify_flow(t, steady, {}, 1000).relative_change, 0.03 / 3.015, 1e-12);
+  EXPECT_EQ(classify_flow(t, up, {}, 1000).state, "accelerating");
+  EXPECT_EQ(classify_flow(t, down, {}, 1000).state, "decelerating");
+  EXPECT_EQ(classify_flow(t, stopped, {}, 1000).state, "arrested");
+  // block means every 10: phi drifting by 0.01 with noise 0.001 trends; I's 0.0005 drift under noise
+  // 0.002 (alternating signs) does not
+  BulkSeries phi{"phi", {}, {}}, inertial{"I", {}, {}};
+  for (int b = 0; b < 40; ++b) {
+    const double tb = 605 + 10 * b, s = (tb - 900) / 100, sign = b % 2 ? 1.0 : -1.0;
+    phi.t.push_back(tb), phi.value.push_back(0.55 - 0.01 * s + 0.001 * sign);
+    inertial.t.push_back(tb), inertial.value.push_back(0.3 + 0.0005 * s + 0.002 * sign);
+  }
+  const auto with_phi = classify_flow(t, steady, {inertial, phi}, 1000);
+  EXPECT_EQ(with_phi.state, "unsteady");
+  EXPECT_EQ(with_phi.trending, "phi");
+  EXPECT_EQ(classify_flow(t, steady, {inertial}, 1000).state, "steady");
+  // the trend of an exact line has zero error; of too few samples, no trend
+  const auto tr = stripes::cg::trend({0, 1, 2, 3}, {1, 2, 3, 4}, 0, 3);
+  EXPECT_NEAR(tr.change, 3.0, 1e-14);
+  EXPECT_NEAR(tr.error, 0.0, 1e-14);
+  EXPECT_THROW(stripes::cg::trend({0, 1}, {1, 2}, 0, 1), std::invalid_argument);
+}
+
 }  // namespace
 
 // The command on a real (tiny, short) DEM run: a y-z run is analysed and gives the headline

@@ -79,9 +79,38 @@ struct StripeResult {
 };
 StripeResult analyse_stripes(const StripeProfiles& p, const StripeSpec& s);
 
-// Whether a mean velocity series is steady over [t_from, t_to]: the least-squares slope times the
-// window length relative to the mean, against +-tolerance: accelerating / decelerating / steady.
+// The least-squares trend of y(t) over [t_from, t_to]: slope × (window span), its standard error,
+// and the mean of y there. Throws std::invalid_argument with fewer than three samples in the window.
+struct Trend {
+  double change = 0, error = 0, mean = 0;
+};
+Trend trend(const std::vector<double>& t, const std::vector<double>& y, double t_from, double t_to);
+
+// Whether a mean velocity series is steady over [t_from, t_to]: its trend relative to the mean,
+// against +-tolerance: accelerating / decelerating / steady.
 std::string flow_state(const std::vector<double>& t, const std::vector<double>& u, double t_from, double t_to,
                        double tolerance, double* relative_change);
+
+// The flow-state rule of docs/dem.md ("Flow states"), fixed before the steady-range runs of issue 19.
+struct FlowRule {
+  double window = 100.0;          // the run's last window [sqrt(d/g)]
+  double tolerance = 0.02;        // steady: |relative change of the mean velocity over the window| <= this
+  double arrest_velocity = 0.01;  // arrested: mean velocity below this [sqrt(g d)]
+  double trend_sigmas = 2.0;      // a bulk field trends when |its change| exceeds this × its standard error
+};
+// One block-mean series of a bulk field (I, mu, phi of the bulk cells), by block mid-time.
+struct BulkSeries {
+  std::string name;
+  std::vector<double> t, value;
+};
+struct FlowVerdict {
+  std::string state;           // arrested, steady, accelerating, decelerating, unsteady
+  double relative_change = 0;  // of the mean velocity over the window
+  double mean_velocity = 0;    // over the window [sqrt(g d)]
+  std::string trending;        // the bulk fields that trend (comma-separated), when unsteady
+};
+// t, u: the run's mean-velocity series; t_end: the end of the run (the window is [t_end − window, t_end]).
+FlowVerdict classify_flow(const std::vector<double>& t, const std::vector<double>& u, const std::vector<BulkSeries>& bulk,
+                          double t_end, const FlowRule& rule = {});
 
 }  // namespace stripes::cg
