@@ -207,6 +207,9 @@ std::string flow_state(const std::vector<double>& t, const std::vector<double>& 
 FlowVerdict classify_flow(const std::vector<double>& t, const std::vector<double>& u, const std::vector<BulkSeries>& bulk,
                           double t_end, const FlowRule& rule) {
   const double from = t_end - rule.window;
+  if (t.empty() || t.front() > from)
+    throw std::invalid_argument("flow state: the series does not cover the window [" + std::to_string(from) + ", " +
+                                std::to_string(t_end) + "]");
   FlowVerdict v;
   v.state = flow_state(t, u, from, t_end, rule.tolerance, &v.relative_change);
   v.mean_velocity = trend(t, u, from, t_end).mean;

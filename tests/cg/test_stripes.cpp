@@ -226,6 +226,16 @@ TEST(StripesCommand, AnalysesAYzRunAndRefusesOthers) {
   EXPECT_EQ(z.rc, 2) << z.text;
   EXPECT_NE(z.text.find("-cg_coordinates yz"), std::string::npos) << z.text;
   EXPECT_EQ(stripes::test::run("dem stripes " + c + " -output " + d + "/s3.h5").rc, 2);
+  // dem state: the flow-state rule on the same run (a window the run holds), a window longer than the
+  // run refused as bad input, a case file too. The tiny layer, released at t = 0, is accelerating.
+  const auto st = stripes::test::run("dem state " + d + "/z.h5 -state_window 2 -output " + d + "/st.h5 -csv " + d + "/st.csv");
+  ASSERT_EQ(st.rc, 0) << st.text;
+  EXPECT_NE(st.text.find("flow state: accelerating"), std::string::npos) << st.text;
+  EXPECT_EQ(stripes::test::slurp(d + "/st.csv").rfind("theta_deg,t_end,mean_velocity,velocity_change,I,", 0), 0u);
+  const auto longer = stripes::test::run("dem state " + d + "/z.h5 -output " + d + "/st2.h5");
+  EXPECT_EQ(longer.rc, 2) << longer.text;
+  EXPECT_NE(longer.text.find("shorter than the window"), std::string::npos) << longer.text;
+  EXPECT_EQ(stripes::test::run("dem state " + c + " -output " + d + "/st3.h5").rc, 2);
   std::filesystem::remove_all(d);
 }
 

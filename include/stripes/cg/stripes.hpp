@@ -109,7 +109,8 @@ struct FlowVerdict {
   double mean_velocity = 0;    // over the window [sqrt(g d)]
   std::string trending;        // the bulk fields that trend (comma-separated), when unsteady
 };
-// t, u: the run's mean-velocity series; t_end: the end of the run (the window is [t_end − window, t_end]).
+// t, u: the run's mean-velocity series; t_end: the end of the run (the window is [t_end − window, t_end],
+// which the series must cover: std::invalid_argument otherwise).
 FlowVerdict classify_flow(const std::vector<double>& t, const std::vector<double>& u, const std::vector<BulkSeries>& bulk,
                           double t_end, const FlowRule& rule = {});
 
