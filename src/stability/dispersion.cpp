@@ -71,14 +71,21 @@ Decision decide(const Spectrum& sp, const DispersionSettings& s) {
     d.report = phys >= 0 && sp.eig[phys].sigma.real() > sp.band.re_max ? phys : -1;
     return d;
   }
-  // Everything that is neither continuum nor infinite must lie left of 0 by F times its error.
+  // Everything that is neither continuum nor infinite must lie left of 0 by F times its error, and
+  // at the coarser resolutions on the same side: a sequence that crosses 0 has not shown its sign,
+  // however small its last step (the linear map, 29.758314°, k = 1: −5.6e-4, +1.39e-4, +1.47e-4 at
+  // degrees 25, 32, 41, then +2.2e-5 … −3.1e-4 from 52 to 134; the step 8e-6 at 41 certified growth).
+  auto same_side = [](const Eigen1& e, int sign) {
+    auto on = [sign](cplx z) { return std::isnan(z.real()) || sign * z.real() > 0; };
+    return on(e.partner) && on(e.partner2);
+  };
   bool all_left = true;
   for (const auto& e : sp.eig)
     if ((e.cls == Class::physical || e.cls == Class::unresolved) && e.sigma.real() > -s.window &&
-        !(e.sigma.real() + F * e.error < 0))
+        !(e.sigma.real() + F * e.error < 0 && same_side(e, -1)))
       all_left = false;
   const bool digits = phys >= 0 && phys == lead && sp.eig[phys].converged;
-  if (phys >= 0 && sp.eig[phys].sigma.real() > F * sp.eig[phys].error) {
+  if (phys >= 0 && sp.eig[phys].sigma.real() > F * sp.eig[phys].error && same_side(sp.eig[phys], +1)) {
     d.verdict = Verdict::unstable, d.sign = +1, d.report = phys;
     d.reason = lead == phys ? Reason::none : Reason::unexplained_right;
     d.done = digits || (!s.climb_for_digits && lead == phys);

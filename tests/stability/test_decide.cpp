@@ -198,6 +198,39 @@ TEST(Classify, BandMemberHeadingOutOfTheBandIsNotExplained) {
   EXPECT_EQ(at(two, -0.03).cls, Class::continuum);
 }
 
+// A sign is shown only by a sequence that stays on its side of 0: the linear map at 29.758314°, k = 1
+// (measured: −5.634e-4, +1.3856e-4, +1.4656e-4 at degrees 25, 32, 41; then +2.2e-5, −1.09e-4, …,
+// −3.09e-4 at 52 … 134). The last step, 8e-6 against 7e-4 before it, looked like fast convergence and
+// certified growth; the crossing between 25 and 32 now withholds the sign. The same values with the
+// coarsest one positive keep their certificate.
+TEST(Decide, ASignNeedsTheSameSideAtEveryResolution) {
+  const stability::ClassifySettings cs;
+  const stability::Band none;
+  const std::vector<cplx> deep = {-0.5, -1.2};
+  auto spectrum = [&](double s25) {
+    auto with = [&](double x) {
+      std::vector<cplx> v = deep;
+      v.push_back(x);
+      return finite(v);
+    };
+    const auto older = with(s25);
+    return stability::classify(with(1.4656e-4), with(1.3856e-4), &older, none, cs);
+  };
+  const auto crossing = spectrum(-5.634e-4);
+  ASSERT_EQ(at(crossing, 1.4656e-4).cls, Class::physical);
+  EXPECT_GT(1.4656e-4, 10 * at(crossing, 1.4656e-4).error);  // the margin alone would certify it
+  const auto d = stability::decide(crossing, stability::DispersionSettings{});
+  EXPECT_EQ(d.sign, 0);
+  EXPECT_EQ(d.verdict, Verdict::unresolved);
+  const auto kept = stability::decide(spectrum(+0.5e-4), stability::DispersionSettings{});
+  EXPECT_EQ(kept.sign, +1);
+  EXPECT_EQ(kept.verdict, Verdict::unstable);
+  // and for `stable`: a negative candidate whose coarsest value was positive shows no sign either
+  const auto pos25 = finite({5.634e-4, -0.5 + 2e-10});
+  const auto neg = stability::classify(finite({-1.4656e-4, -0.5}), finite({-1.3856e-4, -0.5 + 1e-10}), &pos25, none, cs);
+  EXPECT_EQ(stability::decide(neg, stability::DispersionSettings{}).sign, 0);
+}
+
 TEST(Aitken, LimitOfGeometricSequences) {
   EXPECT_NEAR(stability::aitken_limit(1.0, 0.5, 0.25), 0.0, 1e-15);
   EXPECT_NEAR(stability::aitken_limit(2.0, 1.5, 1.25), 1.0, 1e-15);
