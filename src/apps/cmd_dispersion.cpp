@@ -4,8 +4,8 @@
 
 #include "command.hpp"
 #include "modes.hpp"
+#include "point_table.hpp"
 #include "problem.hpp"
-#include "stripes/io/csv.hpp"
 #include "stripes/io/h5.hpp"
 #include "sweep.hpp"
 
@@ -49,54 +49,8 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
               const std::vector<stability::Point>& modes) {
   io::H5File f(ctx.output_path, io::H5File::Mode::create);
   io::write_provenance(f, {ctx.command, ctx.case_file});
-  std::vector<double> k, gr, fr, cre, cim, grc, frc, conv, err, phys;
-  std::vector<long long> verdict, reason, deg, cdeg, sign;
-  for (const auto& pt : r.points) {
-    k.push_back(pt.ky);
-    const auto sg = stability::reported_sigma(pt);
-    gr.push_back(sg.real());
-    fr.push_back(sg.imag());
-    cre.push_back(pt.sigma.real());
-    cim.push_back(pt.sigma.imag());
-    grc.push_back(pt.sigma_check.real());
-    frc.push_back(pt.sigma_check.imag());
-    conv.push_back(pt.converged);
-    err.push_back(pt.error);
-    phys.push_back(pt.physical);
-    sign.push_back(pt.sign);
-    verdict.push_back(static_cast<long long>(pt.verdict));
-    reason.push_back(static_cast<long long>(pt.reason));
-    deg.push_back(pt.degree);
-    cdeg.push_back(pt.check_degree);
-  }
   f.group("/dispersion");
-  f.write("/dispersion/k", k, "1/d", "cross-slope wavenumber k_y");
-  f.write("/dispersion/growth_rate", gr, "sqrt(g/d)",
-          "Re sigma of the converged leading eigenvalue (stable/unstable verdicts); NaN where the verdict rests on no converged number");
-  f.write("/dispersion/frequency", fr, "sqrt(g/d)", "Im sigma of the same (NaN likewise)");
-  f.write("/dispersion/candidate_re", cre, "sqrt(g/d)", "Re sigma of the leading candidate the verdict was decided on (converged or not)");
-  f.write("/dispersion/candidate_im", cim, "sqrt(g/d)", "Im sigma of the leading candidate");
-  f.write("/dispersion/growth_rate_check", grc, "sqrt(g/d)", "Re sigma of the candidate's partner at the check degree");
-  f.write("/dispersion/frequency_check", frc, "sqrt(g/d)", "Im sigma of the candidate's partner at the check degree");
-  f.write("/dispersion/converged", conv, "1",
-          "1 when the leading candidate is a physical eigenvalue whose digits agree to agree_tol between two non-nested "
-          "resolutions");
-  f.write("/dispersion/physical", phys, "1",
-          "1 when the leading candidate is a physical eigenvalue (isolated, followed over non-nested resolutions): "
-          "growth_rate reports it");
-  f.write("/dispersion/error", err, "sqrt(g/d)",
-          "estimated |sigma - sigma_exact| of the candidate (drift over the non-nested resolutions, spectrum.hpp)");
-  f.write("/dispersion/sign", sign, "1",
-          "certified sign of the verdict: +1 a growing mode with Re sigma > sign_factor x error, -1 everything left of 0 by "
-          "sign_factor x error, 0 not certified");
-  f.write("/dispersion/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
-  f.write("/dispersion/reason", reason, "1",
-          "0 none, 1 not converged, 2 grows with resolution (criterion: well-posed), 3 no base state at a raised degree, "
-          "4 numerical failure, 5 unstable continuous spectrum, 6 stable with an unconverged candidate, "
-          "7 frozen-coefficient analysis says ill-posed but the column problem shows no growth, "
-          "8 unstable but an unresolved eigenvalue lies right of the reported mode");
-  f.write("/dispersion/degree", deg, "1", "column degree of the verdict");
-  f.write("/dispersion/check_degree", cdeg, "1", "the non-nested degree it was checked against");
+  write_point_columns(f, "/dispersion", r.points, stability::dispersion_h5_columns());
   f.attr("/dispersion", "verdict", stability::verdict_name(sm.verdict));
   f.attr("/dispersion", "kx", s.kx);
   f.attr("/dispersion", "degree", static_cast<long long>(p.main.model->column().degree()));
@@ -164,16 +118,7 @@ int run(Context& ctx) {
 
   write_h5(ctx, p, s, r, sm, d, modes);
   if (!ctx.csv_path.empty()) {
-    io::Csv csv(ctx.csv_path, {"k", "growth_rate", "frequency", "converged", "degree", "check_degree", "candidate_re",
-                               "candidate_im", "error", "sign", "verdict"});
-    for (const auto& pt : r.points) {
-      const auto sg = stability::reported_sigma(pt);
-      csv.row({pt.ky, sg.real(), sg.imag(), pt.converged ? 1.0 : 0.0, static_cast<double>(pt.degree),
-               static_cast<double>(pt.check_degree), pt.sigma.real(), pt.sigma.imag(), pt.error,
-               static_cast<double>(pt.sign)},
-              {stability::verdict_name(pt.verdict)});
-    }
-    csv.commit();
+    write_point_csv(ctx.csv_path, r.points, stability::dispersion_csv_columns());
   }
   std::printf("wrote %s\n", ctx.output_path.c_str());
   return 0;

@@ -11,6 +11,7 @@
 #include "stripes/io/csv.hpp"
 #include "stripes/io/h5.hpp"
 #include "stripes/stability/onset.hpp"
+#include "stripes/stability/point_schema.hpp"
 #include "stripes/stability/surface_limit.hpp"
 
 namespace stripes::apps {
@@ -105,7 +106,7 @@ void write_points(io::H5File& f, const std::string& g, const std::vector<stabili
   f.write(g + "/frequency", fr, "sqrt(g/d)", "Im sigma of the same");
   f.write(g + "/candidate_re", cre, "sqrt(g/d)", "Re sigma of the leading candidate (converged or not)");
   f.write(g + "/converged", conv, "1", "1 when the leading candidate is converged");
-  f.write(g + "/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved");
+  f.write(g + "/verdict", verdict, "1", stability::verdict_codes());
 }
 
 void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, const study::FlowProblem& c,
@@ -127,7 +128,7 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   f.write("/onset/max_growth", g, "sqrt(g/d)", "max over k of the converged Re sigma at k_x = 0 (NaN: none converged)");
   f.write("/onset/k_max", k, "1/d", "its wavenumber k_y");
   f.write("/onset/at_edge", edge, "1", "1 when k_max sits at an end of the k-range");
-  f.write("/onset/verdict", verdict, "1", "0 stable, 1 unstable, 2 ill-posed, 3 unresolved (over the points evaluated)");
+  f.write("/onset/verdict", verdict, "1", stability::verdict_codes() + " (over the points evaluated)");
   f.group("/onset/curve");
   write_points(f, "/onset/curve", r.at_c.points);
   f.write("/onset/curve/k", ky_of(r.at_c.points), "1/d", "wavenumbers evaluated at theta_c, ascending");

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "stripes/io/options.hpp"
+#include "stripes/stability/point_schema.hpp"
 
 namespace stripes::apps {
 
@@ -43,37 +44,24 @@ SweepOptions read_sweep(const Context& ctx, const Problem& p) {
 }
 
 namespace {
-constexpr int kPacked = 17;
-
-void pack(const stability::Point& p, double* x) {
-  const double v[kPacked] = {p.sigma.real(), p.sigma.imag(), p.sigma_check.real(), p.sigma_check.imag(),
-                             p.converged ? 1.0 : 0.0, static_cast<double>(p.verdict), static_cast<double>(p.reason),
-                             static_cast<double>(p.degree), static_cast<double>(p.check_degree),
-                             static_cast<double>(p.candidates), static_cast<double>(p.continuum), p.band_min,
-                             p.band_max, p.rightmost_first, p.error, p.physical ? 1.0 : 0.0,
-                             static_cast<double>(p.sign)};
-  for (int j = 0; j < kPacked; ++j) x[j] = v[j];
+// A point travels as the doubles of its schema's transported columns (those with a setter, in the
+// schema's order; point_schema.hpp): every value reads back bitwise.
+std::vector<const stability::PointColumn*> transported() {
+  std::vector<const stability::PointColumn*> cols;
+  for (const auto& c : stability::point_columns())
+    if (c.set) cols.push_back(&c);
+  return cols;
 }
 
-stability::Point unpack(const double* x, double kx, double ky) {
+void pack(const std::vector<const stability::PointColumn*>& cols, const stability::Point& p, double* x) {
+  for (std::size_t j = 0; j < cols.size(); ++j) x[j] = cols[j]->get(p);
+}
+
+stability::Point unpack(const std::vector<const stability::PointColumn*>& cols, const double* x, double kx, double ky) {
   stability::Point p;
-  p.kx = kx;
+  for (std::size_t j = 0; j < cols.size(); ++j) cols[j]->set(p, x[j]);
+  p.kx = kx;  // from the grid, as every rank has it
   p.ky = ky;
-  p.sigma = {x[0], x[1]};
-  p.sigma_check = {x[2], x[3]};
-  p.converged = x[4] > 0.5;
-  p.verdict = static_cast<stability::Verdict>(static_cast<int>(x[5]));
-  p.reason = static_cast<stability::Reason>(static_cast<int>(x[6]));
-  p.degree = static_cast<int>(x[7]);
-  p.check_degree = static_cast<int>(x[8]);
-  p.candidates = static_cast<int>(x[9]);
-  p.continuum = static_cast<int>(x[10]);
-  p.band_min = x[11];
-  p.band_max = x[12];
-  p.rightmost_first = x[13];
-  p.error = x[14];
-  p.physical = x[15] > 0.5;
-  p.sign = static_cast<int>(x[16]);
   return p;
 }
 }  // namespace
@@ -81,13 +69,15 @@ stability::Point unpack(const double* x, double kx, double ky) {
 SweepResult run_sweep(const Context& ctx, const stability::Dispersion& d, const SweepOptions& s) {
   using clk = std::chrono::steady_clock;
   const std::size_t n = s.k.size();
-  std::vector<double> local(kPacked * n, 0.0), global(kPacked * n, 0.0);
+  const auto cols = transported();
+  const std::size_t width = cols.size();
+  std::vector<double> local(width * n, 0.0), global(width * n, 0.0);
   const auto t0 = clk::now();
   auto last = t0;
   std::size_t done = 0, mine = 0;
   for (std::size_t i = static_cast<std::size_t>(ctx.rank); i < n; i += static_cast<std::size_t>(ctx.size)) ++mine;
   for (std::size_t i = static_cast<std::size_t>(ctx.rank); i < n; i += static_cast<std::size_t>(ctx.size)) {
-    pack(d.at(s.kx, s.k[i]), &local[kPacked * i]);
+    pack(cols, d.at(s.kx, s.k[i]), &local[width * i]);
     ++done;
     const auto now = clk::now();
     const double el = std::chrono::duration<double>(now - t0).count();
@@ -97,10 +87,10 @@ SweepResult run_sweep(const Context& ctx, const stability::Dispersion& d, const 
       last = now;
     }
   }
-  MPI_Allreduce(local.data(), global.data(), static_cast<int>(kPacked * n), MPI_DOUBLE, MPI_SUM, ctx.comm);
+  MPI_Allreduce(local.data(), global.data(), static_cast<int>(width * n), MPI_DOUBLE, MPI_SUM, ctx.comm);
   SweepResult r;
   r.seconds = std::chrono::duration<double>(clk::now() - t0).count();
-  for (std::size_t i = 0; i < n; ++i) r.points.push_back(unpack(&global[kPacked * i], s.kx, s.k[i]));
+  for (std::size_t i = 0; i < n; ++i) r.points.push_back(unpack(cols, &global[width * i], s.kx, s.k[i]));
   return r;
 }
 

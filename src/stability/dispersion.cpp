@@ -10,37 +10,6 @@
 
 namespace stripes::stability {
 
-std::string verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::stable: return "stable";
-    case Verdict::unstable: return "unstable";
-    case Verdict::ill_posed: return "ill-posed";
-    case Verdict::unresolved: return "unresolved";
-  }
-  return "?";
-}
-
-std::string reason_text(Reason r) {
-  switch (r) {
-    case Reason::none: return "";
-    case Reason::not_converged: return "the rightmost candidate is not converged at the finest resolution tried";
-    case Reason::grows_with_resolution:
-      return "the rightmost eigenvalue grows with the resolution although the frozen-coefficient analysis says well-posed";
-    case Reason::no_level: return "no base state at a raised degree";
-    case Reason::error: return "numerical failure at this point";
-    case Reason::unstable_continuum: return "the continuous spectrum reaches Re sigma > 0";
-    case Reason::frozen_only:
-      return "the frozen-coefficient analysis says ill-posed in this direction, the column problem shows no growth at the degrees tried";
-    case Reason::stable_unconverged:
-      return "the leading candidate's digits are not converged, but it and everything right of -margin lie further left of Re sigma = 0 than sign_factor x their error allows to cross";
-    case Reason::tail_grows:
-      return "the column shows no growth, but the short-wave limit predicts growth at this k (the mode sits on the continuum's edge)";
-    case Reason::unexplained_right:
-      return "a certified growing mode, but an unresolved eigenvalue lies right of it: the growth rate is a lower bound";
-  }
-  return "?";
-}
-
 Criterion Dispersion::local_criterion(double kx, double ky) const {
   const double k = std::hypot(kx, ky);
   const double ux = k > 0 ? kx / k : 0.0, uy = k > 0 ? ky / k : 0.0;
