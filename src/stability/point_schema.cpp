@@ -79,13 +79,13 @@ std::span<const PointColumn> columns() {
      [](const Point& p) { return static_cast<double>(p.verdict); },
      [](Point& p, double v) { p.verdict = static_cast<Verdict>(integer(v)); },
      [](const Point& p) { return verdict_name(p.verdict); }},
-    // The legend of this description stops at 8 (tail_grows, 9, is missing): it is what the files
-    // hold; generating it from reason_legend() changes the /dispersion/reason attribute.
+    // Short labels of reason_legend()'s codes (that table holds the long texts the notes print).
     {"reason", Storage::integer, "1",
      "0 none, 1 not converged, 2 grows with resolution (criterion: well-posed), 3 no base state at a raised degree, "
      "4 numerical failure, 5 unstable continuous spectrum, 6 stable with an unconverged candidate, "
      "7 frozen-coefficient analysis says ill-posed but the column problem shows no growth, "
-     "8 unstable but an unresolved eigenvalue lies right of the reported mode",
+     "8 unstable but an unresolved eigenvalue lies right of the reported mode, "
+     "9 the column shows no growth but the short-wave limit predicts it",
      [](const Point& p) { return static_cast<double>(p.reason); },
      [](Point& p, double v) { p.reason = static_cast<Reason>(integer(v)); }, nullptr},
     {"degree", Storage::integer, "1", "column degree of the verdict",
