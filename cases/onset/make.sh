@@ -8,6 +8,9 @@
 # 2026-12-20 (issue 17, certified verdicts, ladder to 134): jop_h20, jop_mub1 and jop_slope02 regenerated with
 # the lines below (411, 99 and 112 s wall, two jobs on the 2-core machine), and prediction.csv; the P_0,
 # neutral-curve, model I and striped-state files were not rerun (they are the 2026-12-16 code's).
+# 2026-12-20, second stop (model C's top closure of phi, the same-side sign rule): jop_h20 (default range,
+# 266 s wall), jop_mub1 (default range, 85 s), jop_slope02, striped_t36_w120, striped_t34 and prediction.csv
+# regenerated; the P_0, neutral-curve and model I files were not rerun (older code's).
 # Usage: cases/onset/make.sh [path/to/stripes]   (from the repository root)
 set -e
 BIN=${1:-build/bin/stripes}
@@ -15,15 +18,14 @@ D=cases/onset
 export OMP_NUM_THREADS=1
 # The known case: jop2006 model C, Phi = 0.65 - 0.3 I, mu_b = 0, h = 20.
 JOP="cases/jop2006.yaml -flow_depth 20 -rheology_phi_max 0.65 -rheology_phi_slope 0.3"
-"$BIN" onset $JOP -onset_theta_min 29 -onset_theta_max 30.8 -output $D/jop_h20.h5
+"$BIN" onset $JOP -output $D/jop_h20.h5   # the default range (25-32 deg, capped where steady flow ends)
 # Neutral curve: the whole search at each depth (no branch scan).
 "$BIN" onset $JOP -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 -onset_oblique_kx 0.2 \
   -onset_depths 10,15,30 -output $D/jop_neutral.h5
 # Switch-off: the dilatancy slope, mu_b.
 "$BIN" onset $JOP -rheology_phi_slope 0.2 -onset_theta_min 29.5 -onset_theta_max 31.5 -onset_oblique_kx 0.2 \
   -output $D/jop_slope02.h5
-"$BIN" onset $JOP -rheology_mu_b 1.0 -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 \
-  -onset_oblique_kx 0.2 -output $D/jop_mub1.h5
+"$BIN" onset $JOP -rheology_mu_b 1.0 -onset_branches 0 -onset_oblique_kx 0.2 -output $D/jop_mub1.h5
 # Surface regularisation: the minimum confining pressure P_0 (docs/model.md §2.1; linear depth map, the
 # default with P_0 > 0, and degrees up to 140 for the thin surface layer). docs/onset.md, "Surface regularisation".
 REG="-column_map linear -onset_max_degree 140 -onset_oblique_kx 0.2"

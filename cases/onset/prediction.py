@@ -65,9 +65,10 @@ def onset(name, case, lo_hi, fname):
         kind = ("oscillatory" if osc else "stationary") + (" surface mode" if top > 0.5 else " bulk mode")
         wp = "no" if f["/onset/oblique"].attrs["verdict"].decode() == "ill-posed" else "yes"
         # The short-wave tail (model C, P0 = 0; docs/model.md §15): where its neutral angle theta_inf lies
-        # below the k-range's theta_c, the onset over all k is theta_inf, approached as k -> infinity.
+        # at or below the k-range's certified unstable end, the onset over all k is theta_inf, approached
+        # as k -> infinity (the k-range's theta_c, a root estimate inside the bracket, may fall either side).
         tinf = a["theta_inf"] if "theta_inf" in a else float("nan")
-        if np.isfinite(tinf) and tinf < a["theta_c"]:
+        if np.isfinite(tinf) and tinf <= a["bracket_hi"]:
             return dict(theta_c=tinf, k_c=float("inf"), lam=float("nan"),
                         kind="stationary surface mode, k_c → ∞ (short-wave limit)", wp=wp), ""
         return dict(theta_c=a["theta_c"], k_c=a["k_c"], lam=a["lambda_c_over_h"], kind=kind, wp=wp), ""
