@@ -39,8 +39,7 @@ int state_fn(Context& ctx) {
   ctx.check_options(false);
   if (ctx.help || ctx.rank != 0) return 0;
   const std::string& in = ctx.case_file;
-  if (!in.ends_with(".h5")) throw io::InputError("'" + in + "' is not a run file: expected the .h5 output of `dem run`");
-  if (!std::filesystem::exists(in)) throw io::InputError("run file '" + in + "' does not exist");
+  require_run_file(in);
   io::H5File f(in, io::H5File::Mode::read);
   if (!f.exists("/cg/block_sums")) throw io::InputError("'" + in + "' has no /cg group: run `dem run` with -cg_every n");
   const cg::Accumulator a = cg::read_accumulator(f, "/cg");
@@ -60,7 +59,7 @@ int state_fn(Context& ctx) {
   }
   double max_overlap = 0;
   for (double x : ov) max_overlap = std::max(max_overlap, x);
-  const double theta = std::atan2(a.gravity.x, -a.gravity.z) * 180.0 / 3.14159265358979323846;
+  const double theta = cg::inclination_deg(a);
   std::printf("dem state: %s, theta %.4g deg, t_end %.6g, window t = %.6g..%.6g\n", in.c_str(), theta, t_end, t_end - rule.window, t_end);
   std::printf("mean velocity %.5g sqrt(g d), change over the window %+.2f%% (steady within +-%.2g%%)\n", v.mean_velocity,
               100 * v.relative_change, 100 * rule.tolerance);

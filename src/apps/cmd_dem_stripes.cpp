@@ -53,8 +53,7 @@ int stripes_fn(Context& ctx) {
   ctx.check_options(false);
   if (ctx.help || ctx.rank != 0) return 0;
   const std::string& in = ctx.case_file;
-  if (!in.ends_with(".h5")) throw io::InputError("'" + in + "' is not a run file: expected the .h5 output of `dem run`");
-  if (!std::filesystem::exists(in)) throw io::InputError("run file '" + in + "' does not exist");
+  require_run_file(in);
   io::H5File f(in, io::H5File::Mode::read);
   if (!f.exists("/cg/block_sums"))
     throw io::InputError("'" + in + "' has no /cg group: run `dem run` with -cg_every n -cg_coordinates yz");
@@ -90,7 +89,7 @@ int stripes_fn(Context& ctx) {
   }
   const auto frozen = f.read_integers("/final/frozen");
   const long grains = static_cast<long>(std::count(frozen.begin(), frozen.end(), 0LL));
-  const double theta = std::atan2(a.gravity.x, -a.gravity.z) * 180.0 / 3.14159265358979323846;
+  const double theta = cg::inclination_deg(a);
   const double kn = io::provenance_number(f, "-dem_kn"), dt = f.read_attr_double("/final", "dt"),
                t_end = f.read_attr_double("/final", "time");
 

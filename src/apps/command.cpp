@@ -1,8 +1,10 @@
 #include "command.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "stripes/io/case.hpp"
+#include "stripes/io/error.hpp"
 
 namespace stripes::apps {
 
@@ -37,6 +39,11 @@ std::vector<std::string> known_prefixes() {
 
 void Context::check_options(bool solvers_pending) const {
   if (!help || dry_run) io::check_unused_options(owned, known_prefixes(), solvers_pending);
+}
+
+void require_run_file(const std::string& path) {
+  if (!path.ends_with(".h5")) throw io::InputError("'" + path + "' is not a run file: expected the .h5 output of `dem run`");
+  if (!std::filesystem::exists(path)) throw io::InputError("run file '" + path + "' does not exist");
 }
 
 }  // namespace stripes::apps

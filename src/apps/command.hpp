@@ -50,4 +50,8 @@ const std::vector<const Command*>& registry();
 // sections of any command; a key under none of them is a typo.
 std::vector<std::string> known_prefixes();
 
+// The positional argument of a command that reads a `dem run` output: an existing .h5 file, else
+// io::InputError (exit 2).
+void require_run_file(const std::string& path);
+
 }  // namespace stripes::apps

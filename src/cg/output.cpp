@@ -2,6 +2,7 @@
 // checkpoint (raw sums, bit for bit) and as the result (plus the derived fields and errors).
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "stripes/cg/fields.hpp"
@@ -78,6 +79,8 @@ void Accumulator::load(const io::H5File& f, const std::string& g) {
     block_n_.push_back(bn[b]);
   }
 }
+
+double inclination_deg(const Accumulator& a) { return std::atan2(a.gravity.x, -a.gravity.z) * 180.0 / std::numbers::pi; }
 
 double first_sample_time(const io::H5File& f, const Accumulator& a) {
   const double t_start = io::provenance_number(f, "-cg_t_start");

@@ -103,6 +103,8 @@ Accumulator read_accumulator(const io::H5File& f, const std::string& group);
 // Time of a's first sample in the run file f [sqrt(d/g)]: `dem run` samples on multiples of the
 // sampling interval, from the first step at or after -cg_t_start (its provenance; 0 when absent).
 double first_sample_time(const io::H5File& f, const Accumulator& a);
+// The inclination of the chute an accumulator was recorded in, from its gravity vector [deg].
+double inclination_deg(const Accumulator& a);
 // Mid-time of each of a's blocks (the last may be partial) given its first sample's time.
 std::vector<double> block_mid_times(const Accumulator& a, double t_first);
 
