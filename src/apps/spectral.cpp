@@ -11,11 +11,15 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
   const auto check = static_cast<int>(o.integer(
       "-check_degree", "column degree of the resolution check (default: the first degree >= 3n/4 non-nested with n)",
       def_check, io::int_in(4, 400)));
+  // The layer map's surface rows carry 1/β²: its round-off floor rises fast beyond degree ~70 (k = 100,
+  // δ = 0.149: σ off by 8e-6 at 107 and 134, which agree to 1e-6 with each other), so its ladder stops
+  // at 67 unless asked otherwise.
+  const bool layer = p.main.model && p.main.model->column().map().map == column::Map::layer;
   const auto max_degree = static_cast<int>(o.integer(
       "-max_degree",
       "largest column degree the automatic refinement may use (default max(n, 140): QZ on row-equilibrated operators "
-      "stays accurate there, docs/numerics.md)",
-      std::max(n, 140), io::int_in(8, 400)));
+      "stays accurate there; max(n, 67) on the layer map, whose round-off rises beyond; docs/numerics.md)",
+      std::max(n, layer ? 67 : 140), io::int_in(8, 400)));
   auto& st = s.settings;
   st.auto_refine = o.flag("-auto", "raise the resolution at unresolved points (up to -" + prefix + "max_degree)", true);
   st.classify.agree_tol = o.real("-agree_tol", "relative agreement of two resolutions for a converged eigenvalue [-]",
