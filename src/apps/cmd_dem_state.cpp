@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "command.hpp"
 #include "stripes/cg/fields.hpp"
@@ -17,11 +16,6 @@
 
 namespace stripes::apps {
 namespace {
-
-// A bulk field over the rule's window: mean, change (trend × window) and its standard error.
-struct Window {
-  double mean = 0, change = 0, error = 0;
-};
 
 int state_fn(Context& ctx) {
   io::Options o(ctx.comm, "state_", "Flow state of a DEM run (docs/dem.md, \"Flow states\")");
@@ -47,16 +41,12 @@ int state_fn(Context& ctx) {
   const double t_end = f.read_attr_double("/final", "time");
   const auto bulk = fit::bulk_series(a, cg::block_mid_times(a, cg::first_sample_time(f, a)), ex_base, ex_top);
   cg::FlowVerdict v;
-  std::vector<Window> w(bulk.size());
   try {
     v = cg::classify_flow(t, u, bulk, t_end, rule);
-    for (std::size_t i = 0; i < bulk.size(); ++i) {
-      const cg::Trend tr = cg::trend(bulk[i].t, bulk[i].value, t_end - rule.window, t_end);
-      w[i] = {tr.mean, tr.change, tr.error};
-    }
   } catch (const std::invalid_argument& e) {
     throw io::InputError(std::string(e.what()) + " (the run is shorter than the window, or its blocks longer)");
   }
+  const std::vector<cg::Trend>& w = v.bulk;
   double max_overlap = 0;
   for (double x : ov) max_overlap = std::max(max_overlap, x);
   const double theta = cg::inclination_deg(a);

@@ -196,12 +196,22 @@ Trend trend(const std::vector<double>& t, const std::vector<double>& y, double t
   return tr;
 }
 
+namespace {
+
+// The velocity's trend relative to its mean, and the state it says against ±tolerance.
+std::string velocity_state(const Trend& tr, double tolerance, double& relative_change) {
+  relative_change = tr.mean != 0 ? tr.change / std::fabs(tr.mean) : 0.0;
+  return relative_change > tolerance ? "accelerating" : relative_change < -tolerance ? "decelerating" : "steady";
+}
+
+}  // namespace
+
 std::string flow_state(const std::vector<double>& t, const std::vector<double>& u, double t_from, double t_to,
                        double tolerance, double* relative_change) {
-  const Trend tr = trend(t, u, t_from, t_to);
-  const double rel = tr.mean != 0 ? tr.change / std::fabs(tr.mean) : 0.0;
+  double rel = 0;
+  const std::string state = velocity_state(trend(t, u, t_from, t_to), tolerance, rel);
   if (relative_change) *relative_change = rel;
-  return rel > tolerance ? "accelerating" : rel < -tolerance ? "decelerating" : "steady";
+  return state;
 }
 
 FlowVerdict classify_flow(const std::vector<double>& t, const std::vector<double>& u, const std::vector<BulkSeries>& bulk,
@@ -211,17 +221,18 @@ FlowVerdict classify_flow(const std::vector<double>& t, const std::vector<double
     throw std::invalid_argument("flow state: the series does not cover the window [" + std::to_string(from) + ", " +
                                 std::to_string(t_end) + "]");
   FlowVerdict v;
-  v.state = flow_state(t, u, from, t_end, rule.tolerance, &v.relative_change);
-  v.mean_velocity = trend(t, u, from, t_end).mean;
+  const Trend tu = trend(t, u, from, t_end);
+  v.state = velocity_state(tu, rule.tolerance, v.relative_change);
+  v.mean_velocity = tu.mean;
+  for (const auto& b : bulk) v.bulk.push_back(trend(b.t, b.value, from, t_end));
   if (v.mean_velocity < rule.arrest_velocity) {
     v.state = "arrested";
     return v;
   }
   if (v.state != "steady") return v;
-  for (const auto& b : bulk) {
-    const Trend tr = trend(b.t, b.value, from, t_end);
-    if (std::fabs(tr.change) > rule.trend_sigmas * tr.error) v.trending += (v.trending.empty() ? "" : ",") + b.name;
-  }
+  for (std::size_t i = 0; i < bulk.size(); ++i)
+    if (std::fabs(v.bulk[i].change) > rule.trend_sigmas * v.bulk[i].error)
+      v.trending += (v.trending.empty() ? "" : ",") + bulk[i].name;
   if (!v.trending.empty()) v.state = "unsteady";
   return v;
 }

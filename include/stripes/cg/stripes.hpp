@@ -107,10 +107,12 @@ struct FlowVerdict {
   std::string state;           // arrested, steady, accelerating, decelerating, unsteady
   double relative_change = 0;  // of the mean velocity over the window
   double mean_velocity = 0;    // over the window [sqrt(g d)]
+  std::vector<Trend> bulk;     // each bulk series' trend over the window (in the order given)
   std::string trending;        // the bulk fields that trend (comma-separated), when unsteady
 };
 // t, u: the run's mean-velocity series; t_end: the end of the run (the window is [t_end − window, t_end],
-// which the series must cover: std::invalid_argument otherwise).
+// which the series must cover: std::invalid_argument otherwise, as for a bulk series with fewer than
+// three blocks in it).
 FlowVerdict classify_flow(const std::vector<double>& t, const std::vector<double>& u, const std::vector<BulkSeries>& bulk,
                           double t_end, const FlowRule& rule = {});
 
