@@ -41,7 +41,7 @@ int run(Context& ctx) {
 
   stability::SlepcSettings st = s.slepc;
   Solved ref = solve_at_degree(p, static_cast<int>(nref));
-  model::Tangent tref(*ref.model, ref.base.q);
+  const model::Tangent tref = ref.base.tangent(*ref.model);
   std::vector<double> sref(num);
   for (PetscInt i = 0; i < num; ++i) sref[i] = rightmost_re(tref, k[i], stability::Solver::qz, st, inf);
 
@@ -50,7 +50,7 @@ int run(Context& ctx) {
   std::unique_ptr<Solved> at;
   for (int n = 8; n < nref; n += 2) {
     auto cand = std::make_unique<Solved>(solve_at_degree(p, n));
-    model::Tangent t(*cand->model, cand->base.q);
+    const model::Tangent t = cand->base.tangent(*cand->model);
     double err = 0;
     for (PetscInt i = 0; i < num; i += std::max<PetscInt>(1, num / 10))
       err = std::max(err, std::abs(rightmost_re(t, k[i], stability::Solver::qz, st, inf) - sref[i]) / std::max(std::abs(sref[i]), 1e-3));
@@ -64,7 +64,7 @@ int run(Context& ctx) {
     throw io::NoSolution("no column degree below the reference degree " + std::to_string(nref) +
                          " reaches the relative accuracy " + io::format_number(target, 3) +
                          " at every checked wavenumber (raise -bench_reference_degree or -bench_accuracy)");
-  model::Tangent t(*at->model, at->base.q);
+  const model::Tangent t = at->base.tangent(*at->model);
 
   struct Row {
     const char* name;

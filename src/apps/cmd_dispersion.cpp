@@ -65,9 +65,7 @@ void write_h5(const Context& ctx, const Problem& p, const SweepOptions& s, const
   write_base(f, p);
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const auto& pt = modes[i];
-    const auto& lv = d.ladder().level(
-        static_cast<int>(std::find(s.spectral.degrees.begin(), s.spectral.degrees.end(), pt.degree) - s.spectral.degrees.begin()));
-    write_mode(f, "/modes/" + std::to_string(i), *lv.tangent, pt.kx, pt.ky, d.mode(pt), pt.converged);
+    write_mode(f, "/modes/" + std::to_string(i), *d.level_of(pt).tangent, pt.kx, pt.ky, d.mode(pt), pt.converged);
     f.attr("/modes/" + std::to_string(i), "verdict", stability::verdict_name(pt.verdict));
   }
   f.commit();
@@ -78,7 +76,7 @@ int run(Context& ctx) {
   SweepOptions s = read_sweep(ctx, flow);
   ctx.check_options(false);
   if (ctx.help) return 0;
-  const study::FlowProblem fp(std::move(flow), s.spectral.degrees, s.spectral.settings);
+  const study::FlowProblem fp(std::move(flow), s.spectral.degrees, s.spectral.settings, s.spectral.follow);
   const Problem& p = fp.flow();
   const stability::Dispersion& d = fp.dispersion();
   const SweepResult r = run_sweep(ctx, d, s);

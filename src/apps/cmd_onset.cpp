@@ -24,7 +24,8 @@ constexpr double kDeg = M_PI / 180.0;
 
 // depth <= 0: the case's own.
 std::shared_ptr<const study::FlowProblem> at_angle(const Problem& p0, const Spectral& s0, double theta_deg, double depth = 0) {
-  return std::make_shared<const study::FlowProblem>(study::flow_at(p0, theta_deg * kDeg, depth), s0.degrees, s0.settings);
+  return std::make_shared<const study::FlowProblem>(study::flow_at(p0, theta_deg * kDeg, depth), s0.degrees, s0.settings,
+                                                    s0.follow);
 }
 
 struct Opts {
@@ -47,11 +48,15 @@ struct Tail {
   stability::SurfaceLimit at_lo, at_hi;
 };
 
-Tail short_wave_tail(const Problem& p, const stability::Onset& r, double theta_min) {
+Tail short_wave_tail(const Problem& p, const stability::Onset& r, double theta_min, stability::Family family) {
   Tail t;
   const double d = M_PI / 180.0;
   if (p.physics.kind != model::Kind::compressible || p.physics.p_min > 0) {
     t.why = "not model C with P0 = 0: the surface layer has no k^-1/2 limit";
+    return t;
+  }
+  if (family == stability::Family::oscillatory) {
+    t.why = "the limit's mode is real: it says nothing of the oscillatory family";
     return t;
   }
   t.applies = true;
@@ -133,6 +138,7 @@ void write_h5(const Context& ctx, const Opts& op, const stability::Onset& r, con
   write_points(f, "/onset/curve", r.at_c.points);
   f.write("/onset/curve/k", ky_of(r.at_c.points), "1/d", "wavenumbers evaluated at theta_c, ascending");
   f.attr("/onset", "theta_c", r.theta_c);
+  f.attr("/onset", "family", stability::family_name(op.spectral.settings.family));
   f.attr("/onset", "certified", static_cast<long long>(r.certified));
   if (tail.applies) {
     // The k -> infinity tail (docs/model.md §15): NaN where no growing limit mode exists.
@@ -293,7 +299,7 @@ int run(Context& ctx) {
     return std::shared_ptr<const stability::Dispersion>(h, &h->dispersion());
   };
   const stability::Onset r = stability::find_onset(at, op.theta_min, op.theta_max, os);
-  const Tail tail = short_wave_tail(p, r, op.theta_min);
+  const Tail tail = short_wave_tail(p, r, op.theta_min, op.spectral.settings.family);
   const auto at_c = at_angle(p, op.spectral, r.theta_c);  // its base state for the output
   // The width's modes are compared a little above θ_c; where no steady flow exists there (θ_c just
   // below the angle where tan θ reaches the top of μ(I)), at the bracket's unstable end instead.
@@ -344,7 +350,11 @@ int run(Context& ctx) {
                 stability::verdict_name(m.verdict).c_str());
   if (std::isfinite(r.steady_end))
     std::printf("steady uniform flow ends between %.6f and %.6f deg: the search is capped there\n", r.steady_last, r.steady_end);
-  std::printf("theta_c = %.6f deg\n", r.theta_c);
+  if (op.spectral.settings.family == stability::Family::any)
+    std::printf("theta_c = %.6f deg\n", r.theta_c);
+  else
+    std::printf("theta_c = %.6f deg (the %s family only: -onset_family)\n", r.theta_c,
+                stability::family_name(op.spectral.settings.family).c_str());
   std::printf("bracket: [%.6f, %.6f] deg (width %.2e deg; tolerance %.2e): %s\n", r.lo, r.hi, r.hi - r.lo, os.theta_tol,
               r.certified ? "certified (every k stable at the lower end, a certified growing mode at the upper)"
                           : "ends certified, NOT narrowed to the tolerance (see the notes)");

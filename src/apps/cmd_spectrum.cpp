@@ -70,7 +70,7 @@ int run(Context& ctx) {
   }
   ctx.check_options(false);
   if (ctx.help) return 0;
-  const study::FlowProblem fp(std::move(flow), s.degrees, s.settings);
+  const study::FlowProblem fp(std::move(flow), s.degrees, s.settings, s.follow);
   const Problem& p = fp.flow();
   const stability::Dispersion& d = fp.dispersion();
   std::vector<stability::Spectrum> levels;
@@ -116,8 +116,7 @@ int run(Context& ctx) {
       stability::Point q = pt;
       q.sigma = e.sigma;
       q.degree = sp.degree;
-      const auto lv = static_cast<int>(std::find(s.degrees.begin(), s.degrees.end(), sp.degree) - s.degrees.begin());
-      write_mode(f, "/spectrum/modes/" + std::to_string(stored), *fp.ladder().level(lv).tangent, kx, ky, d.mode(q), true);
+      write_mode(f, "/spectrum/modes/" + std::to_string(stored), *d.level_of(q).tangent, kx, ky, d.mode(q), true);
       ++stored;
     }
   }

@@ -63,8 +63,10 @@ void write_base(io::H5File& f, const Problem& p) {
   f.write("/base/z_flux", to_std(m.column().z_flux()), "d", "height of the flux points");
   f.write("/base/U", to_std(q.segment(L.vel(0, 0), L.nn)), "sqrt(g d)", "downslope velocity at the nodes");
   f.write("/base/Phi", to_std(m.phi_flux(q)), "1", "solid volume fraction at the flux points");
-  f.write("/base/P", to_std(m.pressure_flux(q)), "rho_s g d", "pressure at the flux points");
-  f.write("/base/I", to_std(m.inertial_number_flux(q)), "1", "inertial number at the flux points (0 for model N)");
+  const auto& b = p.main.base;
+  f.write("/base/P", to_std(m.pressure_flux(b.q_rel, b.frame)), "rho_s g d", "pressure at the flux points");
+  f.write("/base/I", to_std(m.inertial_number_flux(b.q_rel, b.frame)), "1",
+          "inertial number at the flux points (0 for model N)");
   f.attr("/base", "model", model::kind_name(p.physics.kind));
   f.attr("/base", "theta_deg", p.physics.theta * 180.0 / M_PI);
   f.attr("/base", "depth", p.physics.depth);

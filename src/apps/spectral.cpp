@@ -20,7 +20,25 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
       "largest column degree the automatic refinement may use (default max(n, 140): QZ on row-equilibrated operators "
       "stays accurate there; max(n, 67) on the layer map, whose round-off rises beyond; docs/numerics.md)",
       std::max(n, layer ? 67 : 140), io::int_in(8, 400)));
+  const bool sqrt_map = p.main.model && p.main.model->column().map().map == column::Map::sqrt_surface;
+  // Measured on model C's stripe mode (docs/numerics.md): k = 100 converges at degree 67 where the
+  // sqrt map does not at 134. Not measured for model I's modes, which stay on the main ladder.
+  const bool comp = p.main.model && p.main.model->physics().kind == model::Kind::compressible;
+  s.follow.on = o.flag("-follow",
+                       "at each k a ladder on the layer map with delta = column::layer_for(k, h) = sqrt(h/k)/3, rounded to a "
+                       "quarter octave (needs -column_map sqrt; default: on for model C on the sqrt map; docs/numerics.md)",
+                       comp && sqrt_map);
+  s.follow.max_degree = static_cast<int>(o.integer(
+      "-follow_max_degree", "largest degree of the ladders that follow the layer (their round-off rises beyond)", 67,
+      io::int_in(8, 400)));
+  if (s.follow.on && !sqrt_map)
+    throw io::InputError("option -" + prefix + "follow: needs the sqrt map as the main column's map (-column_map sqrt)");
   auto& st = s.settings;
+  st.family = stability::parse_family(o.choice(
+      "-family",
+      "which eigenvalues the verdict is about at k_x = 0: any, stationary (real) or oscillatory (complex pairs); "
+      "a family's verdict says whether that family grows (docs/numerics.md)",
+      {"any", "stationary", "oscillatory"}, "any"));
   st.auto_refine = o.flag("-auto", "raise the resolution at unresolved points (up to -" + prefix + "max_degree)", true);
   st.classify.agree_tol = o.real("-agree_tol", "relative agreement of two resolutions for a converged eigenvalue [-]",
                                  1e-6, io::in_open(0.0, 1.0));

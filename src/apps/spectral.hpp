@@ -8,12 +8,14 @@
 #include "problem.hpp"
 #include "stripes/io/options.hpp"
 #include "stripes/stability/dispersion.hpp"
+#include "stripes/study/flow_problem.hpp"
 
 namespace stripes::apps {
 
 struct Spectral {
   std::vector<int> degrees;  // the ladder: check, main, raised...
   stability::DispersionSettings settings;
+  study::Following follow;   // a ladder per k on the layer map that follows the surface layer
 };
 
 // Reads -<prefix>check_degree, -<prefix>max_degree, -<prefix>auto and the tolerances from the open

@@ -16,6 +16,7 @@ std::string fmt(double x) { return io::format_number(x, 6); }
 
 struct Ctx {
   const model::ColumnModel* model;
+  model::Frame frame{};           // the iterate's velocity is measured from the start's surface velocity
   double phi_lo = 0, phi_hi = 0;  // Φ's range over its valid I-range (model C)
   double newton_step = INFINITY;  // the last full Newton step relative to the state, block by block
   double best = INFINITY;         // the smallest so far
@@ -35,9 +36,9 @@ Eigen::VectorXd copy(Vec x) {
   return q;
 }
 
-bool in_domain(const model::ColumnModel& m, const Eigen::VectorXd& q) {
+bool in_domain(const model::ColumnModel& m, const Eigen::VectorXd& q, const model::Frame& frame) {
   try {
-    m.steady_residual(q);
+    m.steady_residual(q, frame);
     return true;
   } catch (const std::domain_error&) {
     return false;
@@ -49,7 +50,7 @@ PetscErrorCode form_function(SNES snes, Vec x, Vec f, void* p) {
   auto* ctx = static_cast<Ctx*>(p);
   Eigen::VectorXd R;
   try {
-    R = ctx->model->steady_residual(copy(x));
+    R = ctx->model->steady_residual(copy(x), ctx->frame);
   } catch (const std::domain_error&) {
     PetscCall(SNESSetFunctionDomainError(snes));
     PetscFunctionReturn(0);
@@ -67,7 +68,7 @@ PetscErrorCode form_jacobian(SNES snes, Vec x, Mat J, Mat P, void* p) {
   const PetscInt n = ctx->model->layout().steady_size();
   Eigen::MatrixXcd Jc, Bc;
   try {
-    model::Tangent(*ctx->model, copy(x)).assemble(0.0, 0.0, Jc, Bc);
+    model::Tangent(*ctx->model, copy(x), ctx->frame).assemble(0.0, 0.0, Jc, Bc);
   } catch (const std::domain_error&) {
     PetscCall(SNESSetJacobianDomainError(snes));
     PetscFunctionReturn(0);
@@ -125,7 +126,7 @@ PetscErrorCode pre_check(SNESLineSearch, Vec X, Vec Y, PetscBool* changed, void*
       limit(s, ys);
     }
   }
-  for (int halvings = 0; halvings < 60 && !in_domain(m, x - lam * y); ++halvings) lam *= 0.5;
+  for (int halvings = 0; halvings < 60 && !in_domain(m, x - lam * y, ctx->frame); ++halvings) lam *= 0.5;
   if (lam < 1.0) {
     PetscCall(VecScale(Y, lam));
     *changed = PETSC_TRUE;
@@ -163,6 +164,32 @@ PetscErrorCode converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snor
 }
 
 using io::petsc_check;
+
+// The converged state moved into the frame of its own surface (the start's may be far off: a start 20 %
+// off in I has a surface velocity 20 % off), then two Newton steps there, with a dense LU of the same
+// Jacobian: the deviation from the surface velocity is then known to round-off of its own size, where
+// the state is weakly determined (model I, Jop beads, 25°, n = 16: I at the outermost flux point
+// within 4.6e-12 of I_θ, against 5.5e-10 in the start's frame and 1.3e-11 in absolute velocities).
+// Kept as converged where a step would leave the laws' domain.
+void polish_in_surface_frame(const model::ColumnModel& m, Result& res) {
+  Eigen::VectorXd x = res.q;
+  const model::Frame frame = m.surface_frame(x);
+  const int n = m.layout().steady_size();
+  try {
+    for (int step = 0; step < 2; ++step) {
+      Eigen::MatrixXcd J, B;
+      model::Tangent(m, x, frame).assemble(0.0, 0.0, J, B);
+      const Eigen::MatrixXd Js = J.real().topLeftCorner(n, n);
+      x -= Js.partialPivLu().solve(m.steady_residual(x, frame));
+    }
+    m.steady_residual(x, frame);  // still inside the laws' domain
+  } catch (const std::domain_error&) {
+    return;
+  }
+  res.q_rel = x;
+  res.frame = frame;
+  res.q = m.absolute(x, frame);
+}
 
 }  // namespace
 
@@ -287,9 +314,13 @@ Result solve(const model::ColumnModel& m, const Eigen::VectorXd& guess, const st
   petsc_check(SNESSetFromOptions(snes), "SNESSetFromOptions");
   petsc_check(SNESGetLineSearch(snes, &ls), "SNESGetLineSearch");
   petsc_check(SNESLineSearchSetPreCheck(ls, pre_check, &ctx), "SNESLineSearchSetPreCheck");
+  // Newton works in the frame of the start's surface: the corrections then carry the velocity's
+  // deviation from its surface value to round-off of its own size (model::Frame).
+  Eigen::VectorXd start = guess;
+  ctx.frame = m.surface_frame(start);
   PetscScalar* xa;
   petsc_check(VecGetArray(x, &xa), "VecGetArray");
-  for (PetscInt i = 0; i < n; ++i) xa[i] = guess(i);
+  for (PetscInt i = 0; i < n; ++i) xa[i] = start(i);
   petsc_check(VecRestoreArray(x, &xa), "VecRestoreArray");
   // A failure inside the solve is reported as a Newton failure, in one line, not as a traceback.
   petsc_check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
@@ -307,11 +338,13 @@ Result solve(const model::ColumnModel& m, const Eigen::VectorXd& guess, const st
   res.residual_norm = fnorm;
   res.reason = ctx.at_floor ? "CONVERGED_TO_ROUNDOFF_FLOOR" : ctx.stalled ? "STALLED_AT_ROUNDOFF_FLOOR" : SNESConvergedReasons[reason];
   res.accuracy = ctx.at_floor ? ctx.floor : ctx.newton_step;
-  res.q.resize(n);
+  res.q_rel.resize(n);
   const PetscScalar* ca;
   petsc_check(VecGetArrayRead(x, &ca), "VecGetArrayRead");
-  for (PetscInt i = 0; i < n; ++i) res.q(i) = ca[i];
+  for (PetscInt i = 0; i < n; ++i) res.q_rel(i) = ca[i];
   petsc_check(VecRestoreArrayRead(x, &ca), "VecRestoreArrayRead");
+  res.frame = ctx.frame;
+  res.q = m.absolute(res.q_rel, res.frame);
   if (ierr) {
     const char* text = nullptr;
     PetscErrorMessage(ierr, &text, nullptr);
@@ -327,6 +360,7 @@ Result solve(const model::ColumnModel& m, const Eigen::VectorXd& guess, const st
                             " iterations, |F| = " + fmt(fnorm) + ", smallest Newton step " + fmt(ctx.best) + " of the state)",
                         false);
 
+  polish_in_surface_frame(m, res);
   const auto& L = m.layout();
   const auto& col = m.column();
   const auto& ph = m.physics();

@@ -24,15 +24,19 @@ struct SteadyFields {
   Eigen::VectorXd s, ds;                 // scalar at flux points and its z-derivative
 };
 
-SteadyFields unpack(const ColumnModel& m, const Eigen::VectorXd& q) {
+// Derivatives of the velocity slots as stored (in `frame`), values absolute.
+SteadyFields unpack(const ColumnModel& m, const Eigen::VectorXd& q, const Frame& frame) {
   const auto& col = m.column();
   const auto& L = m.layout();
   SteadyFields f;
-  f.u_n.resize(L.nn, 3);
-  for (int c = 0; c < 3; ++c) f.u_n.col(c) = q.segment(L.vel(c, 0), L.nn);
-  f.du_n = col.node_dz() * f.u_n;
-  f.u_f = col.node_to_flux() * f.u_n;
-  f.du_f = col.node_to_flux_dz() * f.u_n;
+  Eigen::MatrixXd rel(L.nn, 3);
+  for (int c = 0; c < 3; ++c) rel.col(c) = q.segment(L.vel(c, 0), L.nn);
+  f.du_n = col.node_dz() * rel;
+  f.du_f = col.node_to_flux_dz() * rel;
+  f.u_n = rel;
+  for (int c = 0; c < 3; ++c) f.u_n.col(c).array() += frame[c];
+  f.u_f = col.node_to_flux() * rel;
+  for (int c = 0; c < 3; ++c) f.u_f.col(c).array() += frame[c];
   f.s = q.segment(L.scalar(0), L.nf);
   f.ds = col.flux_dz() * f.s;
   return f;
@@ -93,8 +97,22 @@ Eigen::VectorXd ColumnModel::phi_nodes(const Eigen::VectorXd& q) const {
   return Eigen::VectorXd::Constant(lay_.nn, ph_.phi_const);
 }
 
-Eigen::VectorXd ColumnModel::pressure_flux(const Eigen::VectorXd& q) const {
-  const SteadyFields f = unpack(*this, q);
+Frame ColumnModel::surface_frame(Eigen::VectorXd& q) const {
+  Frame fr{};
+  for (int c = 0; c < 3; ++c) {
+    fr[c] = q(lay_.vel(c, col_.surface_node()));
+    q.segment(lay_.vel(c, 0), lay_.nn).array() -= fr[c];
+  }
+  return fr;
+}
+
+Eigen::VectorXd ColumnModel::absolute(Eigen::VectorXd q, const Frame& frame) const {
+  for (int c = 0; c < 3; ++c) q.segment(lay_.vel(c, 0), lay_.nn).array() += frame[c];
+  return q;
+}
+
+Eigen::VectorXd ColumnModel::pressure_flux(const Eigen::VectorXd& q, const Frame& frame) const {
+  const SteadyFields f = unpack(*this, q, frame);
   if (ph_.kind != Kind::compressible) return f.s;
   const auto c = ph_.constitutive();
   Eigen::VectorXd p(lay_.nf);
@@ -107,8 +125,8 @@ Eigen::VectorXd ColumnModel::pressure_flux(const Eigen::VectorXd& q) const {
   return p;
 }
 
-Eigen::VectorXd ColumnModel::inertial_number_flux(const Eigen::VectorXd& q) const {
-  const SteadyFields f = unpack(*this, q);
+Eigen::VectorXd ColumnModel::inertial_number_flux(const Eigen::VectorXd& q, const Frame& frame) const {
+  const SteadyFields f = unpack(*this, q, frame);
   Eigen::VectorXd I = Eigen::VectorXd::Zero(lay_.nf);
   if (ph_.kind == Kind::newtonian) return I;
   const auto c = ph_.constitutive();
@@ -125,8 +143,8 @@ Eigen::VectorXd ColumnModel::inertial_number_flux(const Eigen::VectorXd& q) cons
   return I;
 }
 
-Eigen::VectorXd ColumnModel::steady_residual(const Eigen::VectorXd& q) const {
-  const SteadyFields f = unpack(*this, q);
+Eigen::VectorXd ColumnModel::steady_residual(const Eigen::VectorXd& q, const Frame& frame) const {
+  const SteadyFields f = unpack(*this, q, frame);
   const auto c = ph_.constitutive();
   const int nn = lay_.nn, nf = lay_.nf;
   Eigen::MatrixXd sig(nf, 9);  // σ_ab (3a + b) at flux points
@@ -159,12 +177,12 @@ Eigen::VectorXd ColumnModel::steady_residual(const Eigen::VectorXd& q) const {
   return R;
 }
 
-Tangent::Tangent(const ColumnModel& model, const Eigen::VectorXd& q0) : model_(model) {
+Tangent::Tangent(const ColumnModel& model, const Eigen::VectorXd& q0, const Frame& frame) : model_(model) {
   const auto& ph = model.physics();
   const auto& L = model.layout();
   const auto& col = model.column();
   const auto c = ph.constitutive();
-  const SteadyFields f = unpack(model, q0);
+  const SteadyFields f = unpack(model, q0, frame);
   const Eigen::VectorXd phin = model.phi_nodes(q0), phif = model.phi_flux(q0);
 
   Js_.resize(L.nf);

@@ -15,7 +15,7 @@ Criterion Dispersion::local_criterion(double kx, double ky) const {
   const double ux = k > 0 ? kx / k : 0.0, uy = k > 0 ? ky / k : 0.0;
   for (const auto& [dx, dy, c] : criterion_cache_)
     if (dx == ux && dy == uy) return c;
-  const Level& lv = ladder_.level(1);
+  const Level& lv = main().level(1);
   Criterion c = Criterion::well_posed;
   if (lv.model->physics().kind != model::Kind::newtonian) {
     const double r = shortwave(*lv.model, lv.q0, ux, uy).normalized;
@@ -31,11 +31,36 @@ cplx reported_sigma(const Point& p) {
   return answer ? p.sigma : cplx{NAN, NAN};
 }
 
+std::string family_name(Family f) {
+  switch (f) {
+    case Family::any: return "any";
+    case Family::stationary: return "stationary";
+    case Family::oscillatory: return "oscillatory";
+  }
+  return "?";
+}
+
+Family parse_family(const std::string& s) {
+  if (s == "any") return Family::any;
+  if (s == "stationary") return Family::stationary;
+  if (s == "oscillatory") return Family::oscillatory;
+  throw std::invalid_argument("family '" + s + "': expected any, stationary or oscillatory");
+}
+
 Decision decide(const Spectrum& sp, const DispersionSettings& s) {
   Decision d;
   const double F = s.sign_factor;
-  const int phys = sp.rightmost_physical(), lead = sp.leading();
-  if (sp.band.present() && sp.band.re_max > 0) {
+  const Family fam = sp.kx == 0.0 ? s.family : Family::any;
+  // QZ of the real problem returns a real eigenvalue with Im σ exactly 0.
+  auto in = [fam](const Eigen1& e) { return fam == Family::any || (e.sigma.imag() == 0.0) == (fam == Family::stationary); };
+  int phys = -1, lead = -1;
+  for (int i = 0; i < static_cast<int>(sp.eig.size()); ++i) {
+    const Eigen1& e = sp.eig[i];
+    if (!in(e)) continue;
+    if (phys < 0 && e.cls == Class::physical) phys = i;
+    if (lead < 0 && (e.cls == Class::physical || e.cls == Class::unresolved)) lead = i;
+  }
+  if (fam != Family::oscillatory && sp.band.present() && sp.band.re_max > 0) {
     d.verdict = Verdict::unstable, d.reason = Reason::unstable_continuum, d.sign = +1, d.done = true;
     d.report = phys >= 0 && sp.eig[phys].sigma.real() > sp.band.re_max ? phys : -1;
     return d;
@@ -50,7 +75,7 @@ Decision decide(const Spectrum& sp, const DispersionSettings& s) {
   };
   bool all_left = true;
   for (const auto& e : sp.eig)
-    if ((e.cls == Class::physical || e.cls == Class::unresolved) && e.sigma.real() > -s.window &&
+    if (in(e) && (e.cls == Class::physical || e.cls == Class::unresolved) && e.sigma.real() > -s.window &&
         !(e.sigma.real() + F * e.error < 0 && same_side(e, -1)))
       all_left = false;
   const bool digits = phys >= 0 && phys == lead && sp.eig[phys].converged;
@@ -85,39 +110,44 @@ Summary summarise(const std::vector<Point>& points) {
   return s;
 }
 
-Dispersion::Dispersion(const Ladder& ladder, DispersionSettings s) : ladder_(ladder), s_(s) {}
+Dispersion::Dispersion(const Ladder& ladder, DispersionSettings s)
+    : ladder_for_([&ladder](double, double) -> const Ladder& { return ladder; }), s_(s) {}
+Dispersion::Dispersion(LadderFor ladder_for, DispersionSettings s) : ladder_for_(std::move(ladder_for)), s_(s) {}
 
 Spectrum Dispersion::classified(int i, double kx, double ky, const Finite& fine, const Finite& other,
                                 const Finite* older) const {
-  const Level& lv = ladder_.level(i);
+  const Ladder& ladder = this->ladder(kx, ky);
+  const Level& lv = ladder.level(i);
   Spectrum sp = classify(fine, other, older, continuum_band(*lv.model, lv.q0, kx), s_.classify);
   sp.kx = kx;
   sp.ky = ky;
   sp.degree = lv.degree;
-  sp.check_degree = ladder_.degree(i - 1);
-  sp.older_degree = older ? ladder_.degree(i - 2) : 0;
+  sp.check_degree = ladder.degree(i - 1);
+  sp.older_degree = older ? ladder.degree(i - 2) : 0;
   return sp;
 }
 
 Spectrum Dispersion::spectrum(int i, double kx, double ky) const {
-  if (i < 1 || i >= ladder_.levels()) throw std::out_of_range("spectrum: no such ladder level");
+  const Ladder& ladder = this->ladder(kx, ky);
+  if (i < 1 || i >= ladder.levels()) throw std::out_of_range("spectrum: no such ladder level");
   const double f = s_.classify.infinite_factor;
   Finite older;
-  if (i >= 2) older = eigenvalues(*ladder_.level(i - 2).tangent, kx, ky, f);
-  return classified(i, kx, ky, eigenvalues(*ladder_.level(i).tangent, kx, ky, f),
-                    eigenvalues(*ladder_.level(i - 1).tangent, kx, ky, f), i >= 2 ? &older : nullptr);
+  if (i >= 2) older = eigenvalues(*ladder.level(i - 2).tangent, kx, ky, f);
+  return classified(i, kx, ky, eigenvalues(*ladder.level(i).tangent, kx, ky, f),
+                    eigenvalues(*ladder.level(i - 1).tangent, kx, ky, f), i >= 2 ? &older : nullptr);
 }
 
 Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) const {
   Point p;
   p.kx = kx;
   p.ky = ky;
-  const int L = ladder_.levels();
+  const Ladder& ladder = this->ladder(kx, ky);
+  const int L = ladder.levels();
   std::vector<Finite> ev(L);
   std::vector<bool> have(L, false);
   const double f = s_.classify.infinite_factor;
   auto eig_at = [&](int i) -> const Finite& {
-    if (!have[i]) ev[i] = eigenvalues(*ladder_.level(i).tangent, kx, ky, f), have[i] = true;
+    if (!have[i]) ev[i] = eigenvalues(*ladder.level(i).tangent, kx, ky, f), have[i] = true;
     return ev[i];
   };
   const Criterion crit = local_criterion(kx, ky);
@@ -126,7 +156,7 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   std::vector<double> rightmost;
   for (int i = 1; i < L; ++i) {
     try {
-      (void)ladder_.level(i);
+      (void)ladder.level(i);
     } catch (const std::exception&) {
       if (i == 1) throw;
       p.reason = Reason::no_level;
@@ -156,7 +186,7 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
 
   // Rightmost finite Re σ at ladder level i and wave vector s·(kx, ky).
   auto rightmost_at = [&](int i, double scale) {
-    return scale == 1.0 ? eig_at(i).rightmost_re() : rightmost_finite(i, scale * kx, scale * ky);
+    return scale == 1.0 ? eig_at(i).rightmost_re() : rightmost_finite(ladder, i, scale * kx, scale * ky);
   };
   auto grows_by_factor = [&](const std::vector<double>& r) {
     bool g = r.size() >= 2 && r.back() > 0;
@@ -173,7 +203,9 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
   // in this direction (short_wave_growth).
   if (!grows && crit != Criterion::well_posed) grows = short_wave_growth(kx, ky);
   judge(p, dec, sp, crit, grows);
-  if (p.verdict == Verdict::stable && kx == 0.0) guard_tail(p, tail_prediction(std::abs(ky)));
+  // The limit's mode is real: it speaks for the stationary family.
+  if (p.verdict == Verdict::stable && kx == 0.0 && s_.family != Family::oscillatory)
+    guard_tail(p, tail_prediction(std::abs(ky)));
   return p;
 }
 
@@ -187,7 +219,7 @@ void guard_tail(Point& p, double prediction) {
 double Dispersion::tail_prediction(double k) const {
   if (!tail_done_) {
     tail_done_ = true;
-    const Level& lv = ladder_.level(1);
+    const Level& lv = main().level(1);
     const auto& ph = lv.model->physics();
     if (ph.kind == model::Kind::compressible && !(ph.p_min > 0)) {
       try {
@@ -232,8 +264,8 @@ void judge(Point& p, const Decision& dec, const Spectrum& sp, Criterion crit, bo
   }
 }
 
-double Dispersion::rightmost_finite(int level, double kx, double ky) const {
-  return eigenvalues(*ladder_.level(level).tangent, kx, ky, s_.classify.infinite_factor).rightmost_re();
+double Dispersion::rightmost_finite(const Ladder& ladder, int level, double kx, double ky) const {
+  return eigenvalues(*ladder.level(level).tangent, kx, ky, s_.classify.infinite_factor).rightmost_re();
 }
 
 bool Dispersion::short_wave_growth(double kx, double ky) const {
@@ -242,10 +274,12 @@ bool Dispersion::short_wave_growth(double kx, double ky) const {
   const double ux = kx / k, uy = ky / k;
   for (const auto& [dx, dy, g] : short_wave_cache_)
     if (dx == ux && dy == uy) return g;
-  auto rightmost = [&](int level, double K) { return rightmost_finite(level, K * ux, K * uy); };
+  // On the ladder of (kx, ky) at every K: the growth with the degree at fixed resolution settings.
+  const Ladder& ladder = this->ladder(kx, ky);
+  auto rightmost = [&](int level, double K) { return rightmost_finite(ladder, level, K * ux, K * uy); };
   const double K0 = std::max(k, 1.0);
   bool g = false;
-  if (ladder_.levels() > 2) {
+  if (ladder.levels() > 2) {
     try {
       const double ra = rightmost(1, K0), rb = rightmost(2, K0);
       g = rb > 0 && rb >= s_.growth_factor * std::max(ra, s_.classify.rate_scale) &&
@@ -279,11 +313,17 @@ Point Dispersion::at(double kx, double ky, std::vector<Spectrum>* levels) const 
   return p;
 }
 
-Eigenpair Dispersion::mode(const Point& p) const {
-  const auto& d = ladder_.degrees();
+const Level& Dispersion::level_of(const Point& p) const {
+  const Ladder& ladder = ladder_of(p);
+  const auto& d = ladder.degrees();
   const auto it = std::find(d.begin(), d.end(), p.degree);
-  if (it == d.end() || !std::isfinite(p.sigma.real())) throw std::invalid_argument("mode: the point has no candidate");
-  const auto all = solve_dense_qz(operators(*ladder_.level(static_cast<int>(it - d.begin())).tangent, p.kx, p.ky), true);
+  if (it == d.end()) throw std::invalid_argument("no ladder level of degree " + std::to_string(p.degree));
+  return ladder.level(static_cast<int>(it - d.begin()));
+}
+
+Eigenpair Dispersion::mode(const Point& p) const {
+  if (!std::isfinite(p.sigma.real())) throw std::invalid_argument("mode: the point has no candidate");
+  const auto all = solve_dense_qz(operators(*level_of(p).tangent, p.kx, p.ky), true);
   const Eigenpair* best = nullptr;
   for (const auto& e : all)
     if (!best || std::abs(e.sigma - p.sigma) < std::abs(best->sigma - p.sigma)) best = &e;

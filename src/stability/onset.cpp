@@ -291,13 +291,6 @@ Quantised quantise(const Dispersion& d, double k_c, double width, int span) {
   return q;
 }
 
-namespace {
-int level_of(const Dispersion& d, int degree) {
-  const auto& g = d.ladder().degrees();
-  return static_cast<int>(std::find(g.begin(), g.end(), degree) - g.begin());
-}
-}  // namespace
-
 RankedPoint ranked(const Dispersion& d, double theta, double k, int ranks) {
   RankedPoint r;
   r.theta = theta, r.k = k;
@@ -329,7 +322,7 @@ ModeLocation locate_rank(const Dispersion& d, const RankedPoint& p, int family, 
 
 ModeLocation locate_point(const Dispersion& d, const Point& p, double surface_depth) {
   const Eigenpair e = d.mode(p);
-  return locate(*d.ladder().level(level_of(d, p.degree)).model, e.q, surface_depth);
+  return locate(*d.level_of(p).model, e.q, surface_depth);
 }
 
 Branches find_branches(const DispersionAt& at, double theta_lo, double theta_hi, const BranchSettings& b) {

@@ -30,7 +30,7 @@ double bagnold_error(model::Kind kind, double theta_deg) {
     umax = std::max(umax, std::abs(ue));
   }
   // Uniform I through the depth.
-  const Eigen::VectorXd I = m.inertial_number_flux(res.q);
+  const Eigen::VectorXd I = m.inertial_number_flux(res.q_rel, res.frame);
   EXPECT_LT((I.array() - br.I_theta).abs().maxCoeff(), 1e-10 * br.I_theta);
   return err / umax;
 }
@@ -79,8 +79,10 @@ void regularised_state(model::Kind kind, double theta_deg, double p0) {
   const double tol_I = kind == model::Kind::compressible
                            ? 1e-9 * phi / std::abs(ph.dilatancy->dphi(br.I_theta))
                            : 1e-10 * br.I_theta;
-  const Eigen::VectorXd I = m.inertial_number_flux(res.q), P = m.pressure_flux(res.q);
-  const Eigen::VectorXd gd = col.node_to_flux_dz() * res.q.segment(L.vel(0, 0), L.nn);
+  // In the frame the state was solved in (base::Result::q_rel): derivatives of its absolute velocities
+  // would add the rounding of u_s to the shear rate.
+  const Eigen::VectorXd I = m.inertial_number_flux(res.q_rel, res.frame), P = m.pressure_flux(res.q_rel, res.frame);
+  const Eigen::VectorXd gd = col.node_to_flux_dz() * res.q_rel.segment(L.vel(0, 0), L.nn);
   for (int k = 0; k < L.nf; ++k) {
     const double zf = col.z_flux()(k);
     EXPECT_NEAR(I(k), br.I_theta, tol_I);

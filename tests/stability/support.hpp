@@ -25,7 +25,7 @@ inline Solved solved(model::Physics ph, int degree, column::Map map,
   s.ph = std::move(f.physics);
   s.m = std::move(f.main.model);
   s.base = std::move(f.main.base);
-  s.t = std::make_unique<model::Tangent>(*s.m, s.base.q);
+  s.t = std::make_unique<model::Tangent>(s.base.tangent(*s.m));
   return s;
 }
 
@@ -52,12 +52,13 @@ struct Verdicts {
 };
 
 inline Verdicts verdicts(model::Physics ph, std::vector<int> degrees, column::Map map = column::Map::sqrt_surface,
-                         const std::string& branch = "rising", stability::DispersionSettings settings = {}) {
+                         const std::string& branch = "rising", stability::DispersionSettings settings = {},
+                         study::Following follow = {}) {
   const double depth = ph.depth;
   column::Column col(degrees.at(1), depth, map);
   Verdicts v;
   v.problem = std::make_unique<study::FlowProblem>(study::solve_flow(std::move(ph), branch, std::move(col)),
-                                                   std::move(degrees), settings);
+                                                   std::move(degrees), settings, follow);
   v.ladder = &v.problem->ladder();
   v.settings = settings;
   v.d = &v.problem->dispersion();

@@ -303,3 +303,51 @@ TEST(Judge, IllPosednessEvidenceAgainstTheSpectrumsDecision) {
 
 }  // namespace
 }  // namespace stripes
+
+namespace stripes {
+namespace {
+
+stability::Eigen1 certain(cplx s, double err) {
+  stability::Eigen1 e;
+  e.sigma = s, e.cls = Class::physical, e.converged = true, e.error = err;
+  e.partner = s, e.partner2 = s, e.drift = err, e.drift2 = err, e.spacing = 1e-2;
+  return e;
+}
+
+// A family's verdict (-<command>_family) is about that family alone, certified as the whole spectrum's
+// is: 29.9°, k ~ 0.12 has a growing real (stationary) mode beside a decaying oscillatory pair.
+TEST(Decide, AFamilyIsJudgedOnItsOwnEigenvalues) {
+  stability::Spectrum sp;
+  sp.kx = 0.0, sp.ky = 0.12;
+  sp.eig = {certain({4e-3, 0.0}, 1e-9), certain({-8.9e-5, 0.0343}, 1e-10), certain({-8.9e-5, -0.0343}, 1e-10),
+            certain({-0.05, 0.0}, 1e-9)};
+  stability::DispersionSettings s;
+  const auto any = stability::decide(sp, s);
+  EXPECT_EQ(any.verdict, Verdict::unstable);
+  EXPECT_EQ(any.report, 0);
+  s.family = stability::Family::stationary;
+  EXPECT_EQ(stability::decide(sp, s).verdict, Verdict::unstable);
+  s.family = stability::Family::oscillatory;
+  const auto osc = stability::decide(sp, s);
+  EXPECT_EQ(osc.verdict, Verdict::stable);
+  EXPECT_EQ(osc.report, 1);  // the oscillatory family's rightmost
+  // The oscillatory pair growing, uncertain: not stable for that family.
+  sp.eig[1] = certain({2e-9, 0.0343}, 1e-9);
+  EXPECT_EQ(stability::decide(sp, s).verdict, Verdict::unresolved);
+  // The continuous spectrum is real: it belongs to the stationary family.
+  sp.eig[1] = certain({-8.9e-5, 0.0343}, 1e-10);
+  sp.band = band(-0.4, 1e-4);
+  EXPECT_EQ(stability::decide(sp, s).verdict, Verdict::stable);
+  s.family = stability::Family::stationary;
+  EXPECT_EQ(stability::decide(sp, s).reason, Reason::unstable_continuum);
+  // At k_x != 0 every eigenvalue is complex: the family is ignored.
+  sp.band = {};
+  sp.kx = 0.1;
+  s.family = stability::Family::oscillatory;
+  EXPECT_EQ(stability::decide(sp, s).verdict, Verdict::unstable);
+  EXPECT_THROW(stability::parse_family("both"), std::invalid_argument);
+  EXPECT_EQ(stability::parse_family(stability::family_name(stability::Family::oscillatory)), stability::Family::oscillatory);
+}
+
+}  // namespace
+}  // namespace stripes

@@ -123,6 +123,33 @@ TEST(SurfaceLimit, AgreesWithTheColumnAtLargeK) {
   EXPECT_LT(lim.s1, 0.0);  // inertia and lift-up slow the layer mode: σ sqrt(k) rises to s₀
 }
 
+// The commands' ladder at large k (study::Following, the default for model C on the sqrt map): at each k
+// the layer map with δ = layer_for(k, h) rounded to a quarter octave, degrees up to 67. On the case's
+// own depth h = 20 it converges at every k and is the half-line problem at ε = k^-2 (docs/numerics.md,
+// "The ladder follows the layer"); the long waves stay on the main (sqrt) ladder.
+TEST(SurfaceLimit, TheLadderThatFollowsTheLayerIsTheHalfLine) {
+  const double theta = 29.9, h = 20;
+  const auto c = coefficients(theta);
+  const std::vector<int> degrees = stability::degree_ladder(24, study::check_degree(24), 140);
+  const auto v = test::verdicts(test::dense_c(theta), degrees, column::Map::sqrt_surface, "rising", {},
+                                study::Following{true, 67});
+  EXPECT_EQ(v.problem->layer_at(1.0), 0.0);  // δ(1) = 1.49 > h/16: the main ladder
+  EXPECT_EQ(&v.problem->ladder_at(1.0), v.ladder);
+  for (double k : {10.0, 30.0, 100.0}) {
+    const double delta = v.problem->layer_at(k), rule = column::layer_for(k, h);
+    EXPECT_LT(std::abs(std::log2(delta / rule)), 0.125 + 1e-12) << "k = " << k;  // within an eighth of an octave
+    EXPECT_EQ(&v.problem->ladder_at(k), &v.problem->ladder_at(k * 1.01));  // neighbours share their base states
+    const auto p = v.d->at(0.0, k);
+    const double pred = s_branch(c, 1 / (k * k)) / std::sqrt(k);
+    std::printf("k = %g: delta = %.4f (rule %.4f), sigma = %.10e +- %.1e at %d/%d, half-line %.10e, diff %.1e\n", k, delta,
+                rule, p.sigma.real(), p.error, p.degree, p.check_degree, pred, p.sigma.real() - pred);
+    EXPECT_EQ(p.verdict, stability::Verdict::unstable);
+    EXPECT_TRUE(p.converged);
+    EXPECT_LE(p.degree, 67);
+    EXPECT_NEAR(p.sigma.real(), pred, 3e-9);  // both discretisations' errors; the wall term e^{-2kh} is nil
+  }
+}
+
 // The sign: s₀ > 0 at 29.9° (the tail grows, certified beyond k*), no isolated limit eigenvalue at
 // 29.5°, and the angle θ_∞ at which it leaves the continuum edge s = 0. At s = 0 the mass equation
 // makes the flow divergence-free, so the bulk friction μ_b drops out of the marginal problem: θ_∞

@@ -309,8 +309,9 @@ TEST(Verdicts, ReasonsThatComeFromTheLadder) {
       auto lv = std::make_unique<stability::Level>();
       lv->degree = degree;
       lv->model = std::make_unique<model::ColumnModel>(ph, column::Column(degree, ph.depth, column::Map::sqrt_surface));
-      lv->q0 = base::solve(*lv->model, base::initial_guess(*lv->model, br)).q;
-      lv->tangent = std::make_unique<model::Tangent>(*lv->model, lv->q0);
+      const auto b = base::solve(*lv->model, base::initial_guess(*lv->model, br));
+      lv->q0 = b.q;
+      lv->tangent = std::make_unique<model::Tangent>(b.tangent(*lv->model));
       return lv;
     };
     stability::Ladder ladder(make, {25, 32, 41, 52});

@@ -33,7 +33,10 @@ Branch select_branch(const model::Physics& ph, const std::string& which);
 void set_incompressible_density(model::Physics& ph, const Branch& b);
 
 struct Result {
-  Eigen::VectorXd q;  // steady unknowns
+  Eigen::VectorXd q;      // steady unknowns, absolute velocities
+  Eigen::VectorXd q_rel;  // the same in `frame`, as solved: what a tangent about the state should take
+  model::Frame frame{};   // the start's surface velocity
+  model::Tangent tangent(const model::ColumnModel& m) const { return model::Tangent(m, q_rel, frame); }
   PetscInt iterations = 0;
   double residual_norm = 0;
   std::string reason;

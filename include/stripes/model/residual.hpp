@@ -8,6 +8,7 @@
 // At kx = ky = 0, J restricted to the steady unknowns is exactly the Jacobian of the steady
 // residual: the base-state Newton solver uses it, and a test checks it against finite differences.
 #include <Eigen/Dense>
+#include <array>
 
 #include "stripes/column/column.hpp"
 #include "stripes/model/layout.hpp"
@@ -15,6 +16,13 @@
 #include "stripes/model/pointwise.hpp"
 
 namespace stripes::model {
+
+// The constant velocity a state's velocity slots are measured from: u = q_u + frame. A base state is
+// kept in the frame of its surface (base::Result::q_rel): its velocity differs from the surface value
+// like (h − z)^{3/2}, and derivatives of absolute values there cancel terms of the size of u_s, an
+// error the eigenvalues at large k amplify (docs/numerics.md, "The base state in the frame of its
+// surface"). Derivatives are taken of q_u, values (advection, the no-slip and kinematic rows) use u.
+using Frame = std::array<double, 3>;
 
 class ColumnModel {
  public:
@@ -28,14 +36,18 @@ class ColumnModel {
 
   // q: the steady unknowns (u, v, w at nodes; s at flux points). Throws std::domain_error where the
   // state leaves the laws' domain (γ̇ <= 0 or p <= 0 at a flux point).
-  Eigen::VectorXd steady_residual(const Eigen::VectorXd& q) const;
+  Eigen::VectorXd steady_residual(const Eigen::VectorXd& q, const Frame& frame = {}) const;
 
   // Volume fraction at the nodes / flux points of a steady state.
   Eigen::VectorXd phi_nodes(const Eigen::VectorXd& q) const;
   Eigen::VectorXd phi_flux(const Eigen::VectorXd& q) const;
   // Pressure and inertial number at the flux points (for output).
-  Eigen::VectorXd pressure_flux(const Eigen::VectorXd& q) const;
-  Eigen::VectorXd inertial_number_flux(const Eigen::VectorXd& q) const;
+  Eigen::VectorXd pressure_flux(const Eigen::VectorXd& q, const Frame& frame = {}) const;
+  Eigen::VectorXd inertial_number_flux(const Eigen::VectorXd& q, const Frame& frame = {}) const;
+  // The frame of q's surface node, and q moved into it (velocity slots minus the surface velocity).
+  Frame surface_frame(Eigen::VectorXd& q) const;
+  // q (in `frame`) as absolute velocities.
+  Eigen::VectorXd absolute(Eigen::VectorXd q, const Frame& frame) const;
 
  private:
   Physics ph_;
@@ -45,7 +57,7 @@ class ColumnModel {
 
 class Tangent {
  public:
-  Tangent(const ColumnModel& model, const Eigen::VectorXd& q0);
+  Tangent(const ColumnModel& model, const Eigen::VectorXd& q0, const Frame& frame = {});
   // J and B of size layout().size() (with η and the kinematic row).
   void assemble(double kx, double ky, Eigen::MatrixXcd& J, Eigen::MatrixXcd& B) const;
   const ColumnModel& model() const { return model_; }

@@ -21,6 +21,7 @@
 // The ladder is climbed (auto) until the sign is certain and the leading candidate is the reported
 // mode with its digits converged (agree_tol), or to its top. A point with a certain sign is never
 // `unresolved`; the digits of the growth rate are judged separately (`converged`, `error`).
+#include <functional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -53,8 +54,19 @@ std::string reason_text(Reason r);
 // vertical tilt, normalised by η_s/φ, is < −tol (well-posed), > tol (ill-posed), or in between.
 enum class Criterion { well_posed, ill_posed, unknown };
 
+// Which eigenvalues a verdict is about. At k_x = 0 the problem is real, so an eigenvalue is real (a
+// stationary mode) or one of a conjugate pair (an oscillatory one): a family's verdict says whether
+// that family grows, and is certified as the whole spectrum's is (every eigenvalue of the family
+// right of −window accounted for; the continuous spectrum, real, belongs to the stationary family).
+// `stripes onset -onset_family` certifies each branch's θ_c with it. At k_x != 0 every eigenvalue is
+// complex and the family is ignored.
+enum class Family { any = 0, stationary = 1, oscillatory = 2 };
+std::string family_name(Family f);   // "any", "stationary", "oscillatory"
+Family parse_family(const std::string& s);  // throws std::invalid_argument
+
 struct DispersionSettings {
   ClassifySettings classify;
+  Family family = Family::any;
   bool auto_refine = true;                     // climb the ladder at unresolved points
   double criterion_tol = 1e-8;  // of the normalised frozen-coefficient rate
   double growth_factor = 1.5;  // rightmost Re σ must grow by this factor over the ladder for ill-posed
@@ -134,9 +146,14 @@ class PointSource {
   virtual Point at(double kx, double ky) const = 0;
 };
 
+// The ladder a wave vector is analysed on: one for every k, or one that follows the mode's surface
+// layer (study::FlowProblem). The ladders it returns must outlive the Dispersion.
+using LadderFor = std::function<const Ladder&(double kx, double ky)>;
+
 class Dispersion : public PointSource {
  public:
   Dispersion(const Ladder& ladder, DispersionSettings s);
+  Dispersion(LadderFor ladder_for, DispersionSettings s);
   // Never throws for a numerical failure at the point: the verdict is then `unresolved`.
   Point at(double kx, double ky) const override { return at(kx, ky, nullptr); }
   // With `levels`, the classified spectrum of every ladder level the analysis climbed (level 1 up
@@ -156,7 +173,12 @@ class Dispersion : public PointSource {
   // where no rule on the discrete spectrum separates them, and the point is `unresolved` (reason 9).
   double tail_prediction(double k) const;
   const DispersionSettings& settings() const { return s_; }
-  const Ladder& ladder() const { return ladder_; }
+  // The ladder of the wave vector (kx, ky); at (0, 0) the main one, whose level 1 carries the main
+  // column's base state.
+  const Ladder& ladder(double kx, double ky) const { return ladder_for_(kx, ky); }
+  const Ladder& ladder_of(const Point& p) const { return ladder(p.kx, p.ky); }
+  // The level at p.degree on the ladder of p's wave vector (throws std::invalid_argument if none).
+  const Level& level_of(const Point& p) const;
 
  private:
   Point analyse(double kx, double ky, std::vector<Spectrum>* levels) const;
@@ -169,9 +191,10 @@ class Dispersion : public PointSource {
   // growth of an ill-posed problem (∝ |k|, reached through the vertical wavenumbers the column
   // resolves) does. Cached per direction.
   bool short_wave_growth(double kx, double ky) const;
-  // Largest Re σ of the finite eigenvalues at ladder level `level` and (kx, ky).
-  double rightmost_finite(int level, double kx, double ky) const;
-  const Ladder& ladder_;
+  // Largest Re σ of the finite eigenvalues at level `level` of `ladder` and (kx, ky).
+  double rightmost_finite(const Ladder& ladder, int level, double kx, double ky) const;
+  const Ladder& main() const { return ladder_for_(0.0, 0.0); }
+  LadderFor ladder_for_;
   DispersionSettings s_;
   mutable std::vector<std::tuple<double, double, bool>> short_wave_cache_;
   mutable std::vector<std::tuple<double, double, Criterion>> criterion_cache_;

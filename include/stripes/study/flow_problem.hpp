@@ -3,6 +3,7 @@
 // and the resolution ladder and verdict logic over it. Built in one place so that the commands and
 // the verification tests run the same path (the base state through base::steady_state, with its
 // continuation along the branch when Newton alone fails).
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,10 +42,20 @@ SteadyFlow flow_at(const SteadyFlow& f, double theta, double depth = 0);
 // The default check level of main degree n: the first degree >= 3n/4 non-nested with n.
 int check_degree(int n);
 
+// Resolution that follows the stripe mode's surface layer (docs/numerics.md, "Resolution that follows
+// the surface layer"): at wavenumber k the ladder is the layer map with δ = column::layer_for(k, h),
+// rounded to a quarter octave so that neighbouring k share their base states, once δ is below h/16
+// (shorter waves); longer waves stay on the main ladder. Only over a main column on the sqrt map.
+struct Following {
+  bool on = false;
+  int max_degree = 67;  // the layer map's ladder stops here unless the main degree is higher
+};
+
 class FlowProblem {
  public:
   // degrees: the ladder (check, main, raised...); the main column's degree reuses its base state.
-  FlowProblem(SteadyFlow flow, std::vector<int> degrees, stability::DispersionSettings settings);
+  FlowProblem(SteadyFlow flow, std::vector<int> degrees, stability::DispersionSettings settings,
+              Following follow = {});
   // The ladder's factory and the Dispersion refer to this object: it stays where it is built.
   FlowProblem(const FlowProblem&) = delete;
   FlowProblem& operator=(const FlowProblem&) = delete;
@@ -54,12 +65,20 @@ class FlowProblem {
   const model::ColumnModel& model() const { return *flow_.main.model; }
   const base::Result& base() const { return flow_.main.base; }
   const stability::Ladder& ladder() const { return ladder_; }
+  // The ladder the wave number k is analysed on (the main one unless following the layer).
+  const stability::Ladder& ladder_at(double k) const;
+  // δ [d] of that ladder's layer map; 0 for the main ladder.
+  double layer_at(double k) const;
   const stability::Dispersion& dispersion() const { return dispersion_; }
 
  private:
-  std::unique_ptr<stability::Level> level(int degree) const;
+  int bucket(double k) const;
+  // A level at `degree` on the main column's map (layer 0) or on the layer map of thickness `layer`.
+  std::unique_ptr<stability::Level> level(int degree, double layer) const;
   SteadyFlow flow_;
+  Following follow_;
   stability::Ladder ladder_;
+  mutable std::map<int, std::unique_ptr<stability::Ladder>> layers_;
   stability::Dispersion dispersion_;
 };
 
