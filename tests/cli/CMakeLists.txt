@@ -1,5 +1,7 @@
 stripes_gtest(test_cli LABELS regression SOURCES test_cli.cpp)
 stripes_gtest(test_config LABELS regression SOURCES test_config.cpp)
-add_test(NAME cli.options_documented
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/options_documented.py $<TARGET_FILE:stripes_cmd> ${CMAKE_SOURCE_DIR}/docs)
-set_tests_properties(cli.options_documented PROPERTIES LABELS regression)
+# docs/options.md is generated from the options registry; the check is exact (regenerate with --write).
+add_test(NAME cli.options_reference
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/options_reference.py $<TARGET_FILE:stripes_cmd>
+          ${CMAKE_SOURCE_DIR}/docs/options.md)
+set_tests_properties(cli.options_reference PROPERTIES LABELS regression)
