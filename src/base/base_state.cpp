@@ -203,10 +203,27 @@ Branch select_branch(const model::Physics& ph, const std::string& which) {
   if (b.roots.empty()) {
     const auto r = law.valid_range();
     const double mu_lo = law.mu(r.lo);
-    if (t < mu_lo)
+    // A law given on a finite range (a fitted polynomial, a table) is known only there: beyond its
+    // ends the case says nothing, which is not the statement that no steady flow exists.
+    if (t < mu_lo) {
+      if (r.lo > 0)
+        throw io::NoSolution("outside the law's range: tan(theta) = " + fmt(t) + " (theta = " + fmt(deg) +
+                             " deg) is below mu at the lowest I of its range, mu(" + fmt(r.lo) + ") = " + fmt(mu_lo) +
+                             "; a steady flow would need I below the range where the law was given (an "
+                             "extrapolation: extend the law's range, or its measurements)");
       throw io::NoSolution("arrested: tan(theta) = " + fmt(t) + " (theta = " + fmt(deg) +
                            " deg) is below the friction at the lowest I, mu(" + fmt(r.lo) + ") = " + fmt(mu_lo) +
                            "; no steady uniform flow exists");
+    }
+    if (std::isfinite(r.hi)) {
+      double mu_max = mu_lo;
+      for (int i = 0; i <= 200; ++i) mu_max = std::max(mu_max, law.mu(r.lo + (r.hi - r.lo) * i / 200.0));
+      throw io::NoSolution("outside the law's range: tan(theta) = " + fmt(t) + " (theta = " + fmt(deg) +
+                           " deg) exceeds mu(I) on the whole range where the law was given, [" + fmt(r.lo) + ", " +
+                           fmt(r.hi) + "] (largest mu there " + fmt(mu_max) + ", at the top of the range mu(" +
+                           fmt(r.hi) + ") = " + fmt(law.mu(r.hi)) + "); whether a steady flow exists at larger I "
+                           "the law does not say (an extrapolation: extend its range, or its measurements)");
+    }
     throw io::NoSolution("accelerating: tan(theta) = " + fmt(t) + " (theta = " + fmt(deg) +
                          " deg) exceeds mu(I) on its whole valid range; no steady uniform flow exists");
   }

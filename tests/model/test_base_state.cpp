@@ -121,6 +121,25 @@ TEST(BaseState, JopRootIsTheAnalyticOne) {
   EXPECT_NEAR(br.I_theta, 0.279 * (t - ms) / (m2 - t), 1e-12);
 }
 
+// A law given on a finite range (a fitted cubic) is known only there: beyond its ends the refusal
+// says so, and does not claim that no steady flow exists (issue 19).
+TEST(BaseState, BeyondAFittedLawsRangeTheRefusalSaysExtrapolation) {
+  auto ph = test::glass_beads(model::Kind::compressible, 28.0);
+  ph.friction = rheology::make_polynomial({0.4028226952, 0.04783810583, 5.418494198, -18.40246774}, {0.0248, 0.2193});
+  for (double deg : {28.0, 20.0}) {
+    ph.theta = deg * M_PI / 180;
+    try {
+      base::select_branch(ph, "rising");
+      FAIL() << "expected a refusal at " << deg << " deg";
+    } catch (const io::NoSolution& e) {
+      const std::string w = e.what();
+      EXPECT_NE(w.find("outside the law's range"), std::string::npos) << w;
+      EXPECT_NE(w.find("extrapolation"), std::string::npos) << w;
+      EXPECT_EQ(w.find("no steady uniform flow exists"), std::string::npos) << w;
+    }
+  }
+}
+
 TEST(BaseState, NoSteadyFlowOutsideTheFrictionRange) {
   auto slow = test::glass_beads(model::Kind::incompressible, 18.0);
   EXPECT_THROW(base::select_branch(slow, "rising"), io::NoSolution);
