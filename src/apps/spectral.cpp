@@ -21,12 +21,13 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
       "stays accurate there; max(n, 67) on the layer map, whose round-off rises beyond; docs/numerics.md)",
       std::max(n, layer ? 67 : 140), io::int_in(8, 400)));
   const bool sqrt_map = p.main.model && p.main.model->column().map().map == column::Map::sqrt_surface;
-  // Measured on model C's stripe mode (docs/numerics.md): k = 100 converges at degree 67 where the
-  // sqrt map does not at 134. Not measured for model I's modes, which stay on the main ladder.
+  // Measured on model C's stripe mode (docs/numerics.md): k = 100 converges at degree 52 on it where
+  // the sqrt map does not at 134. Not measured for model I's modes.
   const bool comp = p.main.model && p.main.model->physics().kind == model::Kind::compressible;
   s.follow.on = o.flag("-follow",
-                       "at each k a ladder on the layer map with delta = column::layer_for(k, h) = sqrt(h/k)/3, rounded to a "
-                       "quarter octave (needs -column_map sqrt; default: on for model C on the sqrt map; docs/numerics.md)",
+                       "digits of a certified growing mode that do not converge on the main ladder from a second ladder on the "
+                       "layer map with delta = column::layer_for(k, h) = sqrt(h/k)/3 (the verdict stays the main ladder's; "
+                       "needs -column_map sqrt; default: on for model C on the sqrt map; docs/numerics.md)",
                        comp && sqrt_map);
   s.follow.max_degree = static_cast<int>(o.integer(
       "-follow_max_degree", "largest degree of the ladders that follow the layer (their round-off rises beyond)", 67,

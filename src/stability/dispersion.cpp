@@ -110,13 +110,11 @@ Summary summarise(const std::vector<Point>& points) {
   return s;
 }
 
-Dispersion::Dispersion(const Ladder& ladder, DispersionSettings s)
-    : ladder_for_([&ladder](double, double) -> const Ladder& { return ladder; }), s_(s) {}
-Dispersion::Dispersion(LadderFor ladder_for, DispersionSettings s) : ladder_for_(std::move(ladder_for)), s_(s) {}
+Dispersion::Dispersion(const Ladder& ladder, DispersionSettings s, LadderFor digits)
+    : main_(ladder), digits_(std::move(digits)), s_(s) {}
 
-Spectrum Dispersion::classified(int i, double kx, double ky, const Finite& fine, const Finite& other,
-                                const Finite* older) const {
-  const Ladder& ladder = this->ladder(kx, ky);
+Spectrum Dispersion::classified(const Ladder& ladder, int i, double kx, double ky, const Finite& fine,
+                                const Finite& other, const Finite* older) const {
   const Level& lv = ladder.level(i);
   Spectrum sp = classify(fine, other, older, continuum_band(*lv.model, lv.q0, kx), s_.classify);
   sp.kx = kx;
@@ -128,20 +126,19 @@ Spectrum Dispersion::classified(int i, double kx, double ky, const Finite& fine,
 }
 
 Spectrum Dispersion::spectrum(int i, double kx, double ky) const {
-  const Ladder& ladder = this->ladder(kx, ky);
+  const Ladder& ladder = main_;
   if (i < 1 || i >= ladder.levels()) throw std::out_of_range("spectrum: no such ladder level");
   const double f = s_.classify.infinite_factor;
   Finite older;
   if (i >= 2) older = eigenvalues(*ladder.level(i - 2).tangent, kx, ky, f);
-  return classified(i, kx, ky, eigenvalues(*ladder.level(i).tangent, kx, ky, f),
+  return classified(ladder, i, kx, ky, eigenvalues(*ladder.level(i).tangent, kx, ky, f),
                     eigenvalues(*ladder.level(i - 1).tangent, kx, ky, f), i >= 2 ? &older : nullptr);
 }
 
-Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) const {
+Point Dispersion::analyse(const Ladder& ladder, double kx, double ky, std::vector<Spectrum>* levels) const {
   Point p;
   p.kx = kx;
   p.ky = ky;
-  const Ladder& ladder = this->ladder(kx, ky);
   const int L = ladder.levels();
   std::vector<Finite> ev(L);
   std::vector<bool> have(L, false);
@@ -162,7 +159,7 @@ Point Dispersion::analyse(double kx, double ky, std::vector<Spectrum>* levels) c
       p.reason = Reason::no_level;
       break;
     }
-    sp = classified(i, kx, ky, eig_at(i), eig_at(i - 1), i >= 2 ? &eig_at(i - 2) : nullptr);
+    sp = classified(ladder, i, kx, ky, eig_at(i), eig_at(i - 1), i >= 2 ? &eig_at(i - 2) : nullptr);
     if (levels) levels->push_back(sp);
     rightmost.push_back(sp.rightmost_re());
     dec = decide(sp, s_);
@@ -274,8 +271,7 @@ bool Dispersion::short_wave_growth(double kx, double ky) const {
   const double ux = kx / k, uy = ky / k;
   for (const auto& [dx, dy, g] : short_wave_cache_)
     if (dx == ux && dy == uy) return g;
-  // On the ladder of (kx, ky) at every K: the growth with the degree at fixed resolution settings.
-  const Ladder& ladder = this->ladder(kx, ky);
+  const Ladder& ladder = main_;
   auto rightmost = [&](int level, double K) { return rightmost_finite(ladder, level, K * ux, K * uy); };
   const double K0 = std::max(k, 1.0);
   bool g = false;
@@ -296,7 +292,8 @@ Point Dispersion::at(double kx, double ky, std::vector<Spectrum>* levels) const 
   Point p;
   if (levels) levels->clear();
   try {
-    p = analyse(kx, ky, levels);
+    p = analyse(main_, kx, ky, levels);
+    refine_digits(p);
   } catch (const std::exception&) {
     if (levels) levels->clear();
     p = Point{};
@@ -311,6 +308,26 @@ Point Dispersion::at(double kx, double ky, std::vector<Spectrum>* levels) const 
     p.sigma_check = std::conj(p.sigma_check);
   }
   return p;
+}
+
+void Dispersion::refine_digits(Point& p) const {
+  if (!digits_ || !s_.climb_for_digits || p.kx != 0.0 || p.verdict != Verdict::unstable || !p.physical || p.converged)
+    return;
+  const Ladder& other = digits_(p.kx, p.ky);
+  if (&other == &main_) return;
+  Point q;
+  try {
+    q = analyse(other, p.kx, p.ky, nullptr);
+  } catch (const std::exception&) {
+    return;  // no base state on the other ladder: the main ladder's answer stands
+  }
+  const bool same = std::abs(q.sigma - p.sigma) <= s_.sign_factor * p.error;
+  if (q.verdict != Verdict::unstable || !q.converged || q.sign != p.sign || !same) return;
+  const int sign = p.sign;
+  const Verdict verdict = p.verdict;
+  p = q;
+  p.sign = sign, p.verdict = verdict;  // the verdict stays the main ladder's (they agree)
+  p.layer = other.level(1).model->column().layer();
 }
 
 const Level& Dispersion::level_of(const Point& p) const {

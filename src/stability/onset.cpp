@@ -193,9 +193,29 @@ Onset find_onset(const SourceAt& at, double theta_lo, double theta_hi, const Ons
   if (shi0 == Side::stable)
     throw io::NoSolution("onset: no onset in [" + fmt(lo) + ", " + fmt(hi) + "] deg: stable at both ends (at " +
                          fmt(hi) + " deg " + where(mhi) + ")");
-  if (shi0 == Side::undecided)
-    throw io::NoSolution("onset: the unstable end cannot be certified: " + undecided_words(mhi));
-  Side shi = shi0;
+  Side shi0u = shi0;
+  if (shi0 == Side::undecided) {
+    // The top of the range decides nothing (near the end of steady flow Φ(I_θ) → 0 and every mode is
+    // ill-conditioned): step down, 0.01° at first and three times further each time, to the first
+    // angle that certifies a sign. A certified growing mode there is the unstable end; a stable one
+    // leaves no certified crossing in the range.
+    const std::string top = undecided_words(mhi);
+    for (double d = 0.01; hi - d > lo; d *= 3) {
+      const KMax m = eval(hi - d);
+      const Side x = side(m);
+      if (x == Side::undecided) continue;
+      if (x == Side::stable)
+        throw io::NoSolution("onset: no certified onset in [" + fmt(lo) + ", " + fmt(hi) + "] deg: stable at " +
+                             fmt(hi - d, "%.6f") + " deg, undecided above (" + top + ")");
+      o.notes.push_back("the top of the range decides nothing (" + top + "): the unstable end is " +
+                        fmt(hi - d, "%.6f") + " deg, the first angle below it with a certified sign");
+      hi -= d, mhi = m, shi0u = x;
+      break;
+    }
+    if (shi0u == Side::undecided)
+      throw io::NoSolution("onset: the unstable end cannot be certified: " + top + ", nor at any angle tried below it");
+  }
+  Side shi = shi0u;
   double gh = mhi.growth, ill_k = mhi.ill_posed_k;
   auto unstable_side = [](Side x) { return x == Side::unstable || x == Side::ill_posed; };
   auto take_lo = [&](double t, const KMax& m) { lo = t, gl = m.growth; };

@@ -94,6 +94,10 @@ std::span<const PointColumn> columns() {
     {"check_degree", Storage::integer, "1", "the non-nested degree it was checked against",
      [](const Point& p) { return static_cast<double>(p.check_degree); },
      [](Point& p, double v) { p.check_degree = integer(v); }, nullptr},
+    {"layer", Storage::real, "d",
+     "delta of the layer-map ladder the digits come from (a certified growing mode whose digits converged only "
+     "there, -<command>_follow); 0: the main ladder, the verdict's own",
+     [](const Point& p) { return p.layer; }, [](Point& p, double v) { p.layer = v; }, nullptr},
     {"candidates", Storage::integer, "1", "finite eigenvalues at degree",
      [](const Point& p) { return static_cast<double>(p.candidates); },
      [](Point& p, double v) { p.candidates = integer(v); }, nullptr},
@@ -113,10 +117,10 @@ std::span<const PointColumn> columns() {
 constexpr std::string_view kDispersionH5[] = {
     "k",         "growth_rate", "frequency", "candidate_re", "candidate_im", "growth_rate_check", "frequency_check",
     "converged", "physical",    "error",     "sign",         "verdict",      "reason",            "degree",
-    "check_degree"};
+    "check_degree", "layer"};
 constexpr std::string_view kDispersionCsv[] = {"k",            "growth_rate",  "frequency", "converged",
                                                "degree",       "check_degree", "candidate_re", "candidate_im",
-                                               "error",        "sign",         "verdict"};
+                                               "error",        "sign",         "layer",        "verdict"};
 
 }  // namespace
 

@@ -54,8 +54,11 @@ FlowProblem::FlowProblem(SteadyFlow flow, std::vector<int> degrees, stability::D
     : flow_(std::move(flow)),
       follow_(follow),
       ladder_([this](int degree) { return level(degree, 0.0); }, std::move(degrees)),
-      dispersion_([this](double kx, double ky) -> const stability::Ladder& { return ladder_at(std::hypot(kx, ky)); },
-                  std::move(settings)) {
+      dispersion_(ladder_, std::move(settings),
+                  follow.on ? stability::LadderFor([this](double kx, double ky) -> const stability::Ladder& {
+                    return ladder_at(std::hypot(kx, ky));
+                  })
+                            : stability::LadderFor{}) {
   if (follow_.on && flow_.main.model->column().map().map != column::Map::sqrt_surface)
     throw io::InputError("a ladder that follows the surface layer needs the sqrt map as the main column's map (-column_map sqrt)");
 }

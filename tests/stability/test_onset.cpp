@@ -306,10 +306,12 @@ struct Synthetic : stability::PointSource {
   }
 };
 
-stability::SourceAt synthetic(double theta0, double k0, double err, double theta_end = 90.0) {
+// theta_end: no steady flow above it. Within `dead` below it every sign is uncertain (err 1): the
+// ill-conditioned end of steady flow, where Φ(I_θ) → 0.
+stability::SourceAt synthetic(double theta0, double k0, double err, double theta_end = 90.0, double dead = 0.0) {
   return [=](double theta) -> std::shared_ptr<const stability::PointSource> {
     if (theta > theta_end) throw io::NoSolution("no steady state at " + std::to_string(theta));
-    return std::make_shared<Synthetic>(theta, theta0, k0, err);
+    return std::make_shared<Synthetic>(theta, theta0, k0, theta > theta_end - dead ? 1.0 : err);
   };
 }
 
@@ -345,6 +347,26 @@ TEST(Onset, CapsTheRangeWhereSteadyFlowEnds) {
     FAIL() << "expected no onset below 30.3 deg";
   } catch (const io::NoSolution& e) {
     EXPECT_NE(std::string(e.what()).find("stable at both ends"), std::string::npos) << e.what();
+  }
+}
+
+// The top of the range (the end of steady flow) decides nothing: the search steps down to the first
+// angle with a certified sign and finds θ_c below it (exit 3 only when no crossing is certified).
+TEST(Onset, AnUndecidedTopStepsDownToACertifiedEnd) {
+  stability::OnsetSettings s;
+  s.k_min = 0.1, s.k_max = 10.0, s.theta_tol = 1e-3;
+  const auto r = stability::find_onset(synthetic(29.9, 2.0, 1e-10, 30.3, 0.02), 25.0, 32.0, s);
+  EXPECT_TRUE(r.certified);
+  EXPECT_NEAR(r.theta_c, 29.9, 1e-6);
+  bool said = false;
+  for (const auto& n : r.notes) said = said || n.find("the top of the range decides nothing") != std::string::npos;
+  EXPECT_TRUE(said);
+  // Stable below the undecided top: no certified crossing, refused.
+  try {
+    stability::find_onset(synthetic(31.0, 2.0, 1e-10, 30.3, 0.02), 25.0, 32.0, s);
+    FAIL() << "expected no certified onset";
+  } catch (const io::NoSolution& e) {
+    EXPECT_NE(std::string(e.what()).find("no certified onset"), std::string::npos) << e.what();
   }
 }
 

@@ -123,31 +123,47 @@ TEST(SurfaceLimit, AgreesWithTheColumnAtLargeK) {
   EXPECT_LT(lim.s1, 0.0);  // inertia and lift-up slow the layer mode: σ sqrt(k) rises to s₀
 }
 
-// The commands' ladder at large k (study::Following, the default for model C on the sqrt map): at each k
-// the layer map with δ = layer_for(k, h) rounded to a quarter octave, degrees up to 67. On the case's
-// own depth h = 20 it converges at every k and is the half-line problem at ε = k^-2 (docs/numerics.md,
-// "The ladder follows the layer"); the long waves stay on the main (sqrt) ladder.
+// The commands' ladders at large k (study::Following, the default for model C on the sqrt map): the
+// verdict on the main sqrt ladder (25 … 134), and where its digits do not converge (k = 100) a second
+// ladder on the layer map with δ = layer_for(k, h) rounded to a quarter octave, degrees up to 67. On the
+// case's own depth h = 20 every k converges and is the half-line problem at ε = k^-2 (docs/numerics.md,
+// "The ladder follows the layer"); the long waves have no second ladder.
 TEST(SurfaceLimit, TheLadderThatFollowsTheLayerIsTheHalfLine) {
   const double theta = 29.9, h = 20;
   const auto c = coefficients(theta);
-  const std::vector<int> degrees = stability::degree_ladder(24, study::check_degree(24), 140);
+  const std::vector<int> degrees = stability::degree_ladder(32, study::check_degree(32), 140);
   const auto v = test::verdicts(test::dense_c(theta), degrees, column::Map::sqrt_surface, "rising", {},
                                 study::Following{true, 67});
-  EXPECT_EQ(v.problem->layer_at(1.0), 0.0);  // δ(1) = 1.49 > h/16: the main ladder
+  EXPECT_EQ(v.problem->layer_at(1.0), 0.0);  // δ(1) = 1.49 > h/16: no second ladder
   EXPECT_EQ(&v.problem->ladder_at(1.0), v.ladder);
-  for (double k : {10.0, 30.0, 100.0}) {
-    const double delta = v.problem->layer_at(k), rule = column::layer_for(k, h);
+  struct Row {
+    double k;
+    bool second;  // the digits come from the layer ladder
+  };
+  for (const Row& row : {Row{10, false}, Row{30, false}, Row{100, true}}) {
+    const double k = row.k, delta = v.problem->layer_at(k), rule = column::layer_for(k, h);
     EXPECT_LT(std::abs(std::log2(delta / rule)), 0.125 + 1e-12) << "k = " << k;  // within an eighth of an octave
     EXPECT_EQ(&v.problem->ladder_at(k), &v.problem->ladder_at(k * 1.01));  // neighbours share their base states
     const auto p = v.d->at(0.0, k);
     const double pred = s_branch(c, 1 / (k * k)) / std::sqrt(k);
-    std::printf("k = %g: delta = %.4f (rule %.4f), sigma = %.10e +- %.1e at %d/%d, half-line %.10e, diff %.1e\n", k, delta,
-                rule, p.sigma.real(), p.error, p.degree, p.check_degree, pred, p.sigma.real() - pred);
+    std::printf("k = %g: sigma = %.10e +- %.1e at %d/%d on %s, half-line %.10e, diff %.1e\n", k, p.sigma.real(),
+                p.error, p.degree, p.check_degree, p.layer > 0 ? "the layer ladder" : "the sqrt ladder", pred,
+                p.sigma.real() - pred);
     EXPECT_EQ(p.verdict, stability::Verdict::unstable);
     EXPECT_TRUE(p.converged);
-    EXPECT_LE(p.degree, 67);
+    EXPECT_EQ(p.layer > 0, row.second) << "k = " << k;
+    if (row.second) {
+      EXPECT_EQ(p.layer, delta);
+      EXPECT_LE(p.degree, 67);
+    }
     EXPECT_NEAR(p.sigma.real(), pred, 3e-9);  // both discretisations' errors; the wall term e^{-2kh} is nil
   }
+  // The onset's points (signs only, -onset_digits false) never take the second ladder.
+  stability::DispersionSettings signs;
+  signs.climb_for_digits = false;
+  const auto w = test::verdicts(test::dense_c(theta), degrees, column::Map::sqrt_surface, "rising", signs,
+                                study::Following{true, 67});
+  EXPECT_EQ(w.d->at(0.0, 100.0).layer, 0.0);
 }
 
 // The sign: s₀ > 0 at 29.9° (the tail grows, certified beyond k*), no isolated limit eigenvalue at

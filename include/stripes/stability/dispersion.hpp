@@ -96,6 +96,7 @@ struct Point {
   int continuum = 0;                 // of which classified continuum
   double band_min = NAN, band_max = NAN;  // Re σ range of the continuous spectrum (NaN: none)
   double rightmost_first = NAN;      // rightmost candidate's Re σ at the first pair
+  double layer = 0;                  // δ [d] of the layer-map ladder the digits come from (0: the main ladder)
 };
 
 // The verdict of a whole sweep: ill-posed if any point is, else unstable if any point is (best: the
@@ -146,14 +147,18 @@ class PointSource {
   virtual Point at(double kx, double ky) const = 0;
 };
 
-// The ladder a wave vector is analysed on: one for every k, or one that follows the mode's surface
-// layer (study::FlowProblem). The ladders it returns must outlive the Dispersion.
+// A second ladder per wave vector for the digits of a certified growing mode: the layer map that
+// follows the surface layer (study::FlowProblem, docs/numerics.md). The ladders it returns must
+// outlive the Dispersion; returning the main ladder means "none other".
 using LadderFor = std::function<const Ladder&(double kx, double ky)>;
 
 class Dispersion : public PointSource {
  public:
-  Dispersion(const Ladder& ladder, DispersionSettings s);
-  Dispersion(LadderFor ladder_for, DispersionSettings s);
+  // The verdict always comes from `ladder`. With `digits`, a point that is certified `unstable` at k_x
+  // = 0 but whose digits did not converge on it (the stripe mode at large k) is analysed again on
+  // digits(kx, ky); when that ladder certifies the same sign and converges, to an eigenvalue within
+  // the first's error estimate (×sign_factor), the point reports its digits (Point::layer says so).
+  Dispersion(const Ladder& ladder, DispersionSettings s, LadderFor digits = {});
   // Never throws for a numerical failure at the point: the verdict is then `unresolved`.
   Point at(double kx, double ky) const override { return at(kx, ky, nullptr); }
   // With `levels`, the classified spectrum of every ladder level the analysis climbed (level 1 up
@@ -173,17 +178,19 @@ class Dispersion : public PointSource {
   // where no rule on the discrete spectrum separates them, and the point is `unresolved` (reason 9).
   double tail_prediction(double k) const;
   const DispersionSettings& settings() const { return s_; }
-  // The ladder of the wave vector (kx, ky); at (0, 0) the main one, whose level 1 carries the main
-  // column's base state.
-  const Ladder& ladder(double kx, double ky) const { return ladder_for_(kx, ky); }
-  const Ladder& ladder_of(const Point& p) const { return ladder(p.kx, p.ky); }
+  // The ladder of the verdicts; level 1 carries the main column's base state.
+  const Ladder& ladder() const { return main_; }
+  // The ladder p's degree refers to: the digits' ladder where p.layer > 0, else the main one.
+  const Ladder& ladder_of(const Point& p) const { return p.layer > 0 && digits_ ? digits_(p.kx, p.ky) : main_; }
   // The level at p.degree on the ladder of p's wave vector (throws std::invalid_argument if none).
   const Level& level_of(const Point& p) const;
 
  private:
-  Point analyse(double kx, double ky, std::vector<Spectrum>* levels) const;
+  Point analyse(const Ladder& ladder, double kx, double ky, std::vector<Spectrum>* levels) const;
+  // p's digits from the digits' ladder, where they converge there (see the constructor).
+  void refine_digits(Point& p) const;
   // Level i's spectrum `fine` classified against level i − 1's `other` and level i − 2's `older`.
-  Spectrum classified(int level, double kx, double ky, const Finite& fine, const Finite& other,
+  Spectrum classified(const Ladder& ladder, int level, double kx, double ky, const Finite& fine, const Finite& other,
                       const Finite* older) const;
   // Ill-posedness in the direction of (kx, ky), at |k| = K = max(|k|, 1/d): the rightmost Re σ is
   // positive at the next degree of the ladder, larger than at the main degree by growth_factor,
@@ -193,8 +200,9 @@ class Dispersion : public PointSource {
   bool short_wave_growth(double kx, double ky) const;
   // Largest Re σ of the finite eigenvalues at level `level` of `ladder` and (kx, ky).
   double rightmost_finite(const Ladder& ladder, int level, double kx, double ky) const;
-  const Ladder& main() const { return ladder_for_(0.0, 0.0); }
-  LadderFor ladder_for_;
+  const Ladder& main() const { return main_; }
+  const Ladder& main_;
+  LadderFor digits_;
   DispersionSettings s_;
   mutable std::vector<std::tuple<double, double, bool>> short_wave_cache_;
   mutable std::vector<std::tuple<double, double, Criterion>> criterion_cache_;

@@ -42,10 +42,12 @@ SteadyFlow flow_at(const SteadyFlow& f, double theta, double depth = 0);
 // The default check level of main degree n: the first degree >= 3n/4 non-nested with n.
 int check_degree(int n);
 
-// Resolution that follows the stripe mode's surface layer (docs/numerics.md, "Resolution that follows
-// the surface layer"): at wavenumber k the ladder is the layer map with δ = column::layer_for(k, h),
-// rounded to a quarter octave so that neighbouring k share their base states, once δ is below h/16
-// (shorter waves); longer waves stay on the main ladder. Only over a main column on the sqrt map.
+// Resolution that follows the stripe mode's surface layer, for its digits (docs/numerics.md, "The
+// ladder follows the layer"): at wavenumber k a second ladder on the layer map with δ =
+// column::layer_for(k, h), rounded to a quarter octave so that neighbouring k share their base states,
+// once δ is below h/16 (shorter waves). The verdict stays the main ladder's: the layer map resolves the
+// surface mode in a few degrees but the bulk modes that a `stable` must account for poorly. Only
+// over a main column on the sqrt map.
 struct Following {
   bool on = false;
   int max_degree = 67;  // the layer map's ladder stops here unless the main degree is higher
