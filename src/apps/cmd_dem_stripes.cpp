@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "command.hpp"
+#include "stripes/cg/stripe_window.hpp"
 #include "stripes/cg/stripes.hpp"
 #include "stripes/io/csv.hpp"
 #include "stripes/io/error.hpp"
@@ -30,9 +32,16 @@ void write_modes(io::H5File& f, const std::string& g, const std::string& name, c
   f.write(g + "/growth_rate_err_" + name, e, "sqrt(g/d)", "standard error of that slope");
 }
 
-int stripes_fn(Context& ctx) {
+struct StripesSettings {
+  cg::StripeSpec spec;
+  double flow_tolerance = 0.05;
+  long yz_every = 4;
+};
+
+StripesSettings read_settings(Context& ctx) {
   io::Options o(ctx.comm, "stripes_", "Stripe analysis of a coarse-grained DEM run (docs/stripes_dem.md)");
-  cg::StripeSpec s;
+  StripesSettings set;
+  cg::StripeSpec& s = set.spec;
   s.t_from = o.real("-stripes_t_from", "start of the growth-rate fit window (block mid-times) [sqrt(d/g)]", 0.0, io::non_negative());
   s.t_to = o.real("-stripes_t_to", "end of the fit window [sqrt(d/g)] (0: the last block)", 0.0, io::non_negative());
   s.n_max = static_cast<int>(o.integer("-stripes_n_max", "largest mode n considered (wavelength ly/n)", s.n_max, io::int_at_least(1)));
@@ -46,55 +55,75 @@ int stripes_fn(Context& ctx) {
                           s.noise_factor, io::positive());
   s.min_modulation = o.real("-stripes_min_modulation", "stripes seen only when the dominant u_s amplitude is at least this fraction of the mean u_s",
                             s.min_modulation, io::non_negative());
-  const double tol = o.real("-stripes_flow_tolerance", "steady when the mean velocity changes by less than this fraction over the window",
-                            0.05, io::positive());
-  const long yz_every = o.integer("-stripes_yz_every", "also store the y-z phi and u_x of every n-th block (0: none)", 4, io::int_at_least(0));
+  set.flow_tolerance = o.real("-stripes_flow_tolerance", "steady when the mean velocity changes by less than this fraction over the window",
+                              0.05, io::positive());
+  set.yz_every = o.integer("-stripes_yz_every", "also store the y-z phi and u_x of every n-th block (0: none)", 4, io::int_at_least(0));
   o.end();
-  ctx.check_options(false);
-  if (ctx.help || ctx.rank != 0) return 0;
-  const std::string& in = ctx.case_file;
-  require_run_file(in);
-  io::H5File f(in, io::H5File::Mode::read);
+  return set;
+}
+
+// What the run file holds beside the fields: its series and the run's parameters.
+struct RunInfo {
+  std::vector<double> t, ux, overlap;
+  long grains = 0;
+  double theta = 0, kn = 0, dt = 0, t_end = 0;
+};
+
+// The analysis of one run: the profiles, their modes and the flow over the fit window.
+struct StripesStudy {
+  explicit StripesStudy(cg::Accumulator a) : acc(std::move(a)) {}
+  cg::Accumulator acc;
+  cg::StripeProfiles profiles;
+  cg::StripeResult result;
+  double t0 = 0, t1 = 0;  // the fit window's first and last block mid-times
+  RunInfo run;
+  cg::WindowFlow flow;
+};
+
+cg::Accumulator read_yz_accumulator(const io::H5File& f, const std::string& in) {
   if (!f.exists("/cg/block_sums"))
     throw io::InputError("'" + in + "' has no /cg group: run `dem run` with -cg_every n -cg_coordinates yz");
   if (f.read_attr_string("/cg", "coordinates") != "yz")
     throw io::InputError("'" + in + "' is coarse-grained in z only: the stripes need -cg_coordinates yz");
-  const cg::Accumulator a = cg::read_accumulator(f, "/cg");
+  return cg::read_accumulator(f, "/cg");
+}
+
+// the run's parameters (its series are read before: the flow state comes first)
+void read_run_parameters(const io::H5File& f, const cg::Accumulator& a, RunInfo& ri) {
+  const auto frozen = f.read_integers("/final/frozen");
+  ri.grains = static_cast<long>(std::count(frozen.begin(), frozen.end(), 0LL));
+  ri.theta = cg::inclination_deg(a);
+  ri.kn = io::provenance_number(f, "-dem_kn"), ri.dt = f.read_attr_double("/final", "dt"), ri.t_end = f.read_attr_double("/final", "time");
+}
+
+StripesStudy analyse(const io::H5File& f, const std::string& in, StripesSettings& set) {
+  cg::StripeSpec& s = set.spec;
+  StripesStudy y(read_yz_accumulator(f, in));
+  const cg::Accumulator& a = y.acc;
   const double t_first = cg::first_sample_time(f, a);
   s.z_base = f.read_attr_double("/final", "z_base");
   if (s.t_to == 0) s.t_to = 1e300;
   if (2 * s.n_max >= a.grid().ny)
     throw io::InputError("option -stripes_n_max: value " + std::to_string(s.n_max) + " needs ny > 2 n_max; the grid has ny = " +
                          std::to_string(a.grid().ny));
-  const cg::StripeProfiles p = cg::stripe_profiles(a, t_first, s);
-  cg::StripeResult r;
+  y.profiles = cg::stripe_profiles(a, t_first, s);
   try {
-    r = cg::analyse_stripes(p, s);
+    y.result = cg::analyse_stripes(y.profiles, s);
   } catch (const std::invalid_argument& e) {
     throw io::InputError(e.what());
   }
-  const double t0 = p.t[r.window.front()], t1 = p.t[r.window.back()];
-  const auto st = f.read_doubles("/series/t"), ux = f.read_doubles("/series/ux"), ov = f.read_doubles("/series/max_overlap");
-  double rel = 0;
+  y.t0 = y.profiles.t[y.result.window.front()], y.t1 = y.profiles.t[y.result.window.back()];
+  RunInfo& ri = y.run;
+  ri.t = f.read_doubles("/series/t"), ri.ux = f.read_doubles("/series/ux"), ri.overlap = f.read_doubles("/series/max_overlap");
   const double half_block = 0.5 * a.block() * a.sample_dt;
-  const std::string state = cg::flow_state(st, ux, t0 - half_block, t1 + half_block, tol, &rel);
-  double u_first = NAN, u_last = NAN;
-  for (std::size_t i = 0; i < st.size() && i < ux.size(); ++i)
-    if (st[i] >= t0 - half_block && st[i] <= t1 + half_block) u_last = ux[i], u_first = std::isnan(u_first) ? ux[i] : u_first;
-  // the overlap rule matters where the result comes from: up to the window's last block
-  double max_overlap = 0, max_overlap_run = 0;
-  for (std::size_t i = 0; i < ov.size() && i < st.size(); ++i) {
-    max_overlap_run = std::max(max_overlap_run, ov[i]);
-    if (st[i] <= t1 + half_block) max_overlap = std::max(max_overlap, ov[i]);
-  }
-  const auto frozen = f.read_integers("/final/frozen");
-  const long grains = static_cast<long>(std::count(frozen.begin(), frozen.end(), 0LL));
-  const double theta = cg::inclination_deg(a);
-  const double kn = io::provenance_number(f, "-dem_kn"), dt = f.read_attr_double("/final", "dt"),
-               t_end = f.read_attr_double("/final", "time");
+  y.flow = cg::window_flow(ri.t, ri.ux, ri.overlap, y.t0, y.t1, half_block, set.flow_tolerance);
+  read_run_parameters(f, a, ri);
+  return y;
+}
 
-  std::printf("dem stripes: %d blocks of %.4g (t = %.4g..%.4g), grid ny %d x nz %d; fit window t = %.4g..%.4g (%zu blocks)\n",
-              p.blocks, a.block() * a.sample_dt, p.t.front(), p.t.back(), a.grid().ny, a.grid().nz, t0, t1, r.window.size());
+void print_modes(const StripesStudy& y, const cg::StripeSpec& s) {
+  const cg::StripeProfiles& p = y.profiles;
+  const cg::StripeResult& r = y.result;
   const int nl = std::min<int>(s.last_blocks, static_cast<int>(r.window.size()));
   for (int n = 1; n <= s.n_max; ++n) {
     double au = 0, ah = 0, ap = 0;
@@ -109,6 +138,15 @@ int stripes_fn(Context& ctx) {
                 "h %.4g +- %.2g, phi %.4g +- %.2g; of the u_s amplitude %.4g +- %.2g\n",
                 n, p.ly / n, au, ah, ap, gu.rate, gu.err, gh.rate, gh.err, gp.rate, gp.err, ga.rate, ga.err);
   }
+}
+
+void print_report(const StripesStudy& y, const cg::StripeSpec& s) {
+  const cg::StripeProfiles& p = y.profiles;
+  const cg::StripeResult& r = y.result;
+  const cg::Accumulator& a = y.acc;
+  std::printf("dem stripes: %d blocks of %.4g (t = %.4g..%.4g), grid ny %d x nz %d; fit window t = %.4g..%.4g (%zu blocks)\n",
+              p.blocks, a.block() * a.sample_dt, p.t.front(), p.t.back(), a.grid().ny, a.grid().nz, y.t0, y.t1, r.window.size());
+  print_modes(y, s);
   std::printf("dominant n = %d, lambda = %.4g d, lambda/h = %.3g (h = %.3g d), growth_rate = %.4g +- %.2g sqrt(g/d) "
               "(u_s amplitude / mean u_s; of the amplitude itself %.4g +- %.2g)\n",
               r.dominant_n, r.lambda, r.lambda_over_h, r.h_mean, r.growth.rate, r.growth.err, r.growth_abs.rate,
@@ -118,14 +156,14 @@ int stripes_fn(Context& ctx) {
               r.seen ? "yes" : "no", r.amplitude, r.noise > 0 ? r.amplitude / r.noise : 0.0, r.noise,
               r.above_noise ? "above the noise" : "at the noise", 100 * r.modulation, r.u_mean, 100 * s.min_modulation,
               r.regime.c_str(), r.corr_u_h, r.corr_u_phi);
+  const cg::WindowFlow& w = y.flow;
   std::printf("flow: %s over the window (mean u_x changes by %+.1f%%, %.4g to %.4g); max sampled overlap %.3g d up to the "
               "window's end, %.3g d in the whole run\n",
-              state.c_str(), 100 * rel, u_first, u_last, max_overlap, max_overlap_run);
+              w.state.c_str(), 100 * w.velocity_change, w.u_first, w.u_last, w.max_overlap, w.max_overlap_run);
+}
 
-  io::H5File w(ctx.output_path, io::H5File::Mode::create);
-  io::write_provenance(w, {ctx.command, ctx.case_file});
-  const std::string g = "/stripes";
-  w.group(g);
+void write_profiles(io::H5File& w, const std::string& g, const StripesStudy& y, const cg::StripeSpec& s) {
+  const cg::StripeProfiles& p = y.profiles;
   const std::size_t B = static_cast<std::size_t>(p.blocks), Y = static_cast<std::size_t>(p.ny);
   w.write(g + "/t", p.t, "sqrt(d/g)", "block mid-times");
   w.write(g + "/y", p.y, "d", "cross-slope node positions");
@@ -136,9 +174,14 @@ int stripes_fn(Context& ctx) {
   std::vector<long long> ns;
   for (int n = 1; n <= s.n_max; ++n) ns.push_back(n);
   w.write(g + "/n", ns, "1", "mode numbers (wavelength ly/n)");
-  write_modes(w, g, "h", r.h, "d", p.blocks, s.n_max);
-  write_modes(w, g, "u_s", r.u_s, "sqrt(g d)", p.blocks, s.n_max);
-  write_modes(w, g, "phi", r.phi, "1", p.blocks, s.n_max);
+  write_modes(w, g, "h", y.result.h, "d", p.blocks, s.n_max);
+  write_modes(w, g, "u_s", y.result.u_s, "sqrt(g d)", p.blocks, s.n_max);
+  write_modes(w, g, "phi", y.result.phi, "1", p.blocks, s.n_max);
+}
+
+void write_attributes(io::H5File& w, const std::string& g, const StripesStudy& y, const cg::StripeSpec& s,
+                      const std::string& in) {
+  const cg::StripeResult& r = y.result;
   w.attr(g, "dominant_n", static_cast<long long>(r.dominant_n));
   w.attr(g, "lambda", r.lambda);
   w.attr(g, "lambda_over_h", r.lambda_over_h);
@@ -158,63 +201,85 @@ int stripes_fn(Context& ctx) {
   w.attr(g, "corr_u_h", r.corr_u_h);
   w.attr(g, "corr_u_phi", r.corr_u_phi);
   w.attr(g, "regime", r.regime);
-  w.attr(g, "flow_state", state);
-  w.attr(g, "velocity_change", rel);
-  w.attr(g, "t_from", t0);
-  w.attr(g, "t_to", t1);
-  w.attr(g, "theta_deg", theta);
-  w.attr(g, "kn", kn);
-  w.attr(g, "dt", dt);
-  w.attr(g, "t_end", t_end);
-  w.attr(g, "lx", a.grid().lx);
-  w.attr(g, "ly", a.grid().ly);
-  w.attr(g, "n_grains", static_cast<long long>(grains));
-  w.attr(g, "max_overlap", max_overlap);
-  w.attr(g, "max_overlap_run", max_overlap_run);
+  w.attr(g, "flow_state", y.flow.state);
+  w.attr(g, "velocity_change", y.flow.velocity_change);
+  w.attr(g, "t_from", y.t0);
+  w.attr(g, "t_to", y.t1);
+  w.attr(g, "theta_deg", y.run.theta);
+  w.attr(g, "kn", y.run.kn);
+  w.attr(g, "dt", y.run.dt);
+  w.attr(g, "t_end", y.run.t_end);
+  w.attr(g, "lx", y.acc.grid().lx);
+  w.attr(g, "ly", y.acc.grid().ly);
+  w.attr(g, "n_grains", static_cast<long long>(y.run.grains));
+  w.attr(g, "max_overlap", y.flow.max_overlap);
+  w.attr(g, "max_overlap_run", y.flow.max_overlap_run);
   w.attr(g, "z_base", s.z_base);
   w.attr(g, "source", in);
+}
+
+void write_series(io::H5File& w, const io::H5File& f, const RunInfo& ri) {
   w.group("/series");
-  w.write("/series/t", st, "sqrt(d/g)", "simulated time (copied from the run)");
-  w.write("/series/ux", ux, "sqrt(g d)", "mean downslope velocity of the flowing grains");
+  w.write("/series/t", ri.t, "sqrt(d/g)", "simulated time (copied from the run)");
+  w.write("/series/ux", ri.ux, "sqrt(g d)", "mean downslope velocity of the flowing grains");
   w.write("/series/flow_height", f.read_doubles("/series/flow_height"), "d", "2 (z_cm - z_base)");
-  w.write("/series/max_overlap", ov, "d", "largest overlap at the sampled step");
-  if (yz_every > 0) {
-    // a few whole y-z fields, to draw the pattern's cross-section
-    const cg::Grid& gr = a.grid();
-    const std::size_t C = static_cast<std::size_t>(gr.cells());
-    std::vector<double> tb, phi, u;
-    for (std::size_t b = yz_every - 1; b < B; b += yz_every) {
-      tb.push_back(p.t[b]);
-      const double n = static_cast<double>(a.block_samples()[b]);
-      for (std::size_t c = 0; c < C; ++c) {
-        const double rho = a.block_sums()[b][c * cg::raw::count + cg::raw::rho] / n;
-        phi.push_back(rho);
-        u.push_back(rho > 0 ? a.block_sums()[b][c * cg::raw::count + cg::raw::p] / n / rho : 0.0);
-      }
-    }
-    std::vector<double> z(gr.nz);
-    for (int k = 0; k < gr.nz; ++k) z[k] = gr.z(k);
-    w.group(g + "/yz");
-    w.write(g + "/yz/t", tb, "sqrt(d/g)", "mid-times of the stored blocks");
-    w.write(g + "/yz/z", z, "d", "node heights (cells z-major: cell = k ny + j)");
-    w.write(g + "/yz/phi", phi, "1", "packing fraction per stored block", tb.size(), C);
-    w.write(g + "/yz/u", u, "sqrt(g d)", "downslope velocity per stored block", tb.size(), C);
-  }
+  w.write("/series/max_overlap", ri.overlap, "d", "largest overlap at the sampled step");
+}
+
+// a few whole y-z fields, to draw the pattern's cross-section
+void write_yz(io::H5File& w, const std::string& g, const StripesStudy& y, long yz_every) {
+  const cg::Grid& gr = y.acc.grid();
+  const std::size_t C = static_cast<std::size_t>(gr.cells());
+  const cg::YzFields yz = cg::yz_fields(y.acc, y.profiles.t, yz_every);
+  std::vector<double> z(gr.nz);
+  for (int k = 0; k < gr.nz; ++k) z[k] = gr.z(k);
+  w.group(g + "/yz");
+  w.write(g + "/yz/t", yz.t, "sqrt(d/g)", "mid-times of the stored blocks");
+  w.write(g + "/yz/z", z, "d", "node heights (cells z-major: cell = k ny + j)");
+  w.write(g + "/yz/phi", yz.phi, "1", "packing fraction per stored block", yz.t.size(), C);
+  w.write(g + "/yz/u", yz.u, "sqrt(g d)", "downslope velocity per stored block", yz.t.size(), C);
+}
+
+void write_h5(const Context& ctx, const io::H5File& f, const StripesStudy& y, const StripesSettings& set) {
+  io::H5File w(ctx.output_path, io::H5File::Mode::create);
+  io::write_provenance(w, {ctx.command, ctx.case_file});
+  const std::string g = "/stripes";
+  w.group(g);
+  write_profiles(w, g, y, set.spec);
+  write_attributes(w, g, y, set.spec, ctx.case_file);
+  write_series(w, f, y.run);
+  if (set.yz_every > 0) write_yz(w, g, y, set.yz_every);
   w.commit();
-  if (!ctx.csv_path.empty()) {
-    io::Csv c(ctx.csv_path, {"theta_deg", "lx", "ly", "n_grains", "kn", "dt", "t_end", "max_overlap", "flow_state", "dominant_n",
-                             "lambda_over_h", "growth_rate", "growth_rate_err", "h_mean", "stripes_seen", "t_fit_from", "t_fit_to"});
-    // a word (flow_state) sits mid-row: every field goes in as text, in the header's order
-    auto num = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.6g", x);
-      return std::string(b);
-    };
-    c.row({}, {num(theta), num(a.grid().lx), num(a.grid().ly), std::to_string(grains), num(kn), num(dt), num(t_end),
-               num(max_overlap), state, std::to_string(r.dominant_n), num(r.lambda_over_h), num(r.growth.rate),
-               num(r.growth.err), num(r.h_mean), r.seen ? "1" : "0", num(t0), num(t1)});
-    c.commit();
-  }
+}
+
+void write_csv(const std::string& path, const StripesStudy& y) {
+  io::Csv c(path, {"theta_deg", "lx", "ly", "n_grains", "kn", "dt", "t_end", "max_overlap", "flow_state", "dominant_n",
+                   "lambda_over_h", "growth_rate", "growth_rate_err", "h_mean", "stripes_seen", "t_fit_from", "t_fit_to"});
+  // a word (flow_state) sits mid-row: every field goes in as text, in the header's order
+  auto num = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", x);
+    return std::string(b);
+  };
+  const cg::StripeResult& r = y.result;
+  const RunInfo& ri = y.run;
+  c.row({}, {num(ri.theta), num(y.acc.grid().lx), num(y.acc.grid().ly), std::to_string(ri.grains), num(ri.kn), num(ri.dt),
+             num(ri.t_end), num(y.flow.max_overlap), y.flow.state, std::to_string(r.dominant_n), num(r.lambda_over_h),
+             num(r.growth.rate), num(r.growth.err), num(r.h_mean), r.seen ? "1" : "0", num(y.t0), num(y.t1)});
+  c.commit();
+}
+
+int stripes_fn(Context& ctx) {
+  StripesSettings set = read_settings(ctx);
+  ctx.check_options(false);
+  if (ctx.help || ctx.rank != 0) return 0;
+  const std::string& in = ctx.case_file;
+  require_run_file(in);
+  io::H5File f(in, io::H5File::Mode::read);
+  const StripesStudy y = analyse(f, in, set);
+  print_report(y, set.spec);
+  write_h5(ctx, f, y, set);
+  if (!ctx.csv_path.empty()) write_csv(ctx.csv_path, y);
   std::printf("wrote %s\n", ctx.output_path.c_str());
   return 0;
 }
