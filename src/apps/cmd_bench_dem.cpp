@@ -178,21 +178,8 @@ double two_copies(const dem::DemCase& c, const Start& st, long steps) {
 
 bool have(const std::string& exe) { return io::on_path(exe); }
 
-int bench_fn(Context& ctx) {
-  io::Options o(ctx.comm, "dem_", "DEM (bench dem)");
-  dem::DemCase c = dem::read_dem_case(o);
-  o.end();
-  ctx.check_options(false);
-  if (ctx.help || ctx.rank != 0) return 0;
-  const std::string stem = ctx.case_file.empty() ? "stripes" : fs::path(ctx.case_file).stem().string();
-  if (c.base_file.empty()) c.base_file = "out/" + stem + "_dem_base.h5";
-  const fs::path dir = c.bench_dir.empty() ? fs::path("out") / (stem + "_bench_dem") : fs::path(c.bench_dir);
-  fs::create_directories(dir);
-  const int ncores = omp_get_num_procs();
-  omp_set_num_threads(c.threads > 0 ? c.threads : ncores);
-
-  const Start st = c.bench_start.empty() ? develop(c, c.base_file) : read_start(c.bench_start);
-  dem::System s0 = make(c, st);
+// The LAMMPS side's input: the start as a data file and the deck that runs it.
+dem::LammpsDeck write_lammps_inputs(const dem::DemCase& c, const dem::System& s0, const fs::path& dir) {
   const fs::path data = fs::absolute(dir / "data.dem");
   dem::write_lammps_data(s0, data.string());
   dem::LammpsDeck deck;
@@ -205,6 +192,10 @@ int bench_fn(Context& ctx) {
     std::ofstream f(dir / "in.dem");
     f << dem::lammps_deck(s0, deck);
   }
+  return deck;
+}
+
+void print_setup(const dem::DemCase& c, const Start& st, const dem::System& s0, const dem::LammpsDeck& deck, const fs::path& dir) {
   const dem::Derived& d = s0.derived();
   std::size_t nfrozen = 0;
   for (auto fr : st.frozen) nfrozen += fr;
@@ -212,7 +203,7 @@ int bench_fn(Context& ctx) {
               "e %.3g, gamma_n %.6g, gamma_t %.4g, mu %.3g, dt %.6g (t_c/%.3g), %ld steps per run\n",
               s0.size(), nfrozen, c.box.lx, c.box.ly, c.theta, d.kn, d.kt, c.contact.e, d.gamma_n, d.gamma_t, d.mu,
               d.dt, 1.0 / c.contact.dt_fraction, c.bench_steps);
-  std::printf("bench dem: same start for both: %s, spatially sorted, no contact history\n", data.c_str());
+  std::printf("bench dem: same start for both: %s, spatially sorted, no contact history\n", deck.data_file.c_str());
   std::printf("bench dem: stripes: Verlet half list, skin %.3g d, linked cells of %.3g d, arrays sorted by cell at every "
               "build, base-base pairs never listed; checked every step, rebuilt only when %s\n",
               c.neighbour.skin, 1.0 + c.neighbour.skin,
@@ -221,26 +212,29 @@ int bench_fn(Context& ctx) {
   std::printf("bench dem: LAMMPS:  neighbor %.3g bin, neigh_modify delay 0 every 1 check yes exclude type 2 2, "
               "atom_modify sort %d, newton on, comm_modify vel yes, fix freeze on the base (deck: %s)\n",
               c.neighbour.skin, deck.sort_every, (dir / "in.dem").c_str());
-  const bool lmp = !c.lammps.empty() && have(c.lammps) && have("mpirun");
-  if (!lmp) std::printf("bench dem: LAMMPS (%s) or mpirun not found: our side only\n", c.lammps.c_str());
-  const int repeat = c.bench_repeat;
-  std::printf("bench dem: %d interleaved rounds (ours 1, LAMMPS 1, ours 2, LAMMPS 2, two 1-thread copies of ours), "
-              "best of each kept; wall-clock, on a machine that may be shared\n\n",
-              repeat);
-  std::fflush(stdout);
-  struct Row {
-    int cores;
-    Timing ours, lmp;
-    std::vector<double> ours_rounds, lmp_rounds;  // rate of every round (a shared machine wanders)
-  };
+}
+
+struct Row {
+  int cores;
+  Timing ours, lmp;
+  std::vector<double> ours_rounds, lmp_rounds;  // rate of every round (a shared machine wanders)
+};
+
+// The rows (1 and 2 cores where the machine has them) and the machine's ceiling (two 1-thread
+// copies side by side) of every round.
+struct Measured {
   std::vector<Row> rows;
-  // Best of `repeat` interleaved rounds (the least disturbed run of each code and core count).
-  for (int cores : {1, 2})
-    if (cores <= ncores) rows.push_back({cores, {}, {}, {}, {}});
   double ceiling = 0;
   std::vector<double> ceiling_rounds;
-  for (int rep = 0; rep < repeat; ++rep) {
-    for (Row& r : rows) {
+};
+
+// Best of `repeat` interleaved rounds (the least disturbed run of each code and core count).
+Measured measure_rounds(const dem::DemCase& c, const Start& st, const fs::path& dir, bool lmp, int ncores) {
+  Measured m;
+  for (int cores : {1, 2})
+    if (cores <= ncores) m.rows.push_back({cores, {}, {}, {}, {}});
+  for (int rep = 0; rep < c.bench_repeat; ++rep) {
+    for (Row& r : m.rows) {
       const Timing o = time_ours(c, st, r.cores, c.bench_steps);
       r.ours_rounds.push_back(o.rate);
       if (o.rate > r.ours.rate) r.ours = o;
@@ -250,11 +244,16 @@ int bench_fn(Context& ctx) {
         if (l.ok && l.rate > r.lmp.rate) r.lmp = l;
       }
     }
-    if (rows.size() == 2) {
-      ceiling_rounds.push_back(two_copies(c, st, c.bench_steps));
-      ceiling = std::max(ceiling, ceiling_rounds.back());
+    if (m.rows.size() == 2) {
+      m.ceiling_rounds.push_back(two_copies(c, st, c.bench_steps));
+      m.ceiling = std::max(m.ceiling, m.ceiling_rounds.back());
     }
   }
+  return m;
+}
+
+void print_best(const Measured& m) {
+  const std::vector<Row>& rows = m.rows;
   std::printf("%-6s %-8s %10s %14s %16s %9s %14s %14s\n", "cores", "code", "wall [s]", "p-steps/s",
               "p-steps/s/core", "builds", "KE_flow", "ours/LAMMPS");
   for (const Row& r : rows) {
@@ -271,33 +270,66 @@ int bench_fn(Context& ctx) {
     std::printf("\nspeed-up 1 -> 2 cores: stripes %.2f", rows[1].ours.rate / rows[0].ours.rate);
     if (rows[0].lmp.ok && rows[1].lmp.ok) std::printf(", LAMMPS %.2f", rows[1].lmp.rate / rows[0].lmp.rate);
     std::printf("; machine ceiling %.2f (two independent 1-thread copies side by side: %.4g p-steps/s in all)\n",
-                ceiling / rows[0].ours.rate, ceiling);
+                m.ceiling / rows[0].ours.rate, m.ceiling);
   }
-  // every round, and each round's own 1 -> 2 core speed-up (the two runs minutes apart at most)
-  auto rounds = [](const char* what, const std::vector<double>& v) {
-    std::printf("  %-22s", what);
-    for (double x : v) std::printf(" %10.4g", x);
-    std::printf("\n");
-  };
+}
+
+void print_round(const char* what, const std::vector<double>& v) {
+  std::printf("  %-22s", what);
+  for (double x : v) std::printf(" %10.4g", x);
+  std::printf("\n");
+}
+
+// every round, and each round's own 1 -> 2 core speed-up (the two runs minutes apart at most)
+void print_rounds(const Measured& m) {
+  const std::vector<Row>& rows = m.rows;
   std::printf("\nevery round [p-steps/s]:\n");
   for (const Row& r : rows) {
-    rounds((std::string("stripes, ") + std::to_string(r.cores) + " core" + (r.cores > 1 ? "s" : "")).c_str(),
-           r.ours_rounds);
+    print_round((std::string("stripes, ") + std::to_string(r.cores) + " core" + (r.cores > 1 ? "s" : "")).c_str(),
+                r.ours_rounds);
     if (!r.lmp_rounds.empty())
-      rounds((std::string("LAMMPS, ") + std::to_string(r.cores) + " core" + (r.cores > 1 ? "s" : "")).c_str(),
-             r.lmp_rounds);
+      print_round((std::string("LAMMPS, ") + std::to_string(r.cores) + " core" + (r.cores > 1 ? "s" : "")).c_str(),
+                  r.lmp_rounds);
   }
   if (rows.size() == 2) {
-    rounds("two 1-thread copies", ceiling_rounds);
+    print_round("two 1-thread copies", m.ceiling_rounds);
     std::vector<double> su;
     for (std::size_t k = 0; k < rows[1].ours_rounds.size(); ++k) su.push_back(rows[1].ours_rounds[k] / rows[0].ours_rounds[k]);
-    rounds("stripes speed-up", su);
+    print_round("stripes speed-up", su);
     if (rows[0].lmp_rounds.size() == rows[1].lmp_rounds.size() && !rows[0].lmp_rounds.empty()) {
       su.clear();
       for (std::size_t k = 0; k < rows[1].lmp_rounds.size(); ++k) su.push_back(rows[1].lmp_rounds[k] / rows[0].lmp_rounds[k]);
-      rounds("LAMMPS speed-up", su);
+      print_round("LAMMPS speed-up", su);
     }
   }
+}
+
+int bench_fn(Context& ctx) {
+  io::Options o(ctx.comm, "dem_", "DEM (bench dem)");
+  dem::DemCase c = dem::read_dem_case(o);
+  o.end();
+  ctx.check_options(false);
+  if (ctx.help || ctx.rank != 0) return 0;
+  const std::string stem = ctx.case_file.empty() ? "stripes" : fs::path(ctx.case_file).stem().string();
+  if (c.base_file.empty()) c.base_file = "out/" + stem + "_dem_base.h5";
+  const fs::path dir = c.bench_dir.empty() ? fs::path("out") / (stem + "_bench_dem") : fs::path(c.bench_dir);
+  fs::create_directories(dir);
+  const int ncores = omp_get_num_procs();
+  omp_set_num_threads(c.threads > 0 ? c.threads : ncores);
+
+  const Start st = c.bench_start.empty() ? develop(c, c.base_file) : read_start(c.bench_start);
+  dem::System s0 = make(c, st);
+  const dem::LammpsDeck deck = write_lammps_inputs(c, s0, dir);
+  print_setup(c, st, s0, deck, dir);
+  const bool lmp = !c.lammps.empty() && have(c.lammps) && have("mpirun");
+  if (!lmp) std::printf("bench dem: LAMMPS (%s) or mpirun not found: our side only\n", c.lammps.c_str());
+  std::printf("bench dem: %d interleaved rounds (ours 1, LAMMPS 1, ours 2, LAMMPS 2, two 1-thread copies of ours), "
+              "best of each kept; wall-clock, on a machine that may be shared\n\n",
+              c.bench_repeat);
+  std::fflush(stdout);
+  const Measured m = measure_rounds(c, st, dir, lmp, ncores);
+  print_best(m);
+  print_rounds(m);
   std::printf("(KE_flow: translational kinetic energy of the flowing grains after the run, both codes: the same "
               "physics diverges only chaotically)\n");
   return 0;

@@ -195,26 +195,15 @@ void write_output(const std::string& path, const dem::System& s, const dem::Seri
   f.commit();
 }
 
-int run_fn(Context& ctx) {
-  dem::DemCase c = read_case(ctx);
-  io::Options co(ctx.comm, "cg_", "Coarse-graining during the run (docs/cg.md)");
-  const cg::Spec spec = cg::read_spec(co);
-  co.end();
-  ctx.check_options(false);
-  if (ctx.help || ctx.rank != 0) return 0;
-  {
-    std::error_code e1, e2;
-    const auto out = std::filesystem::weakly_canonical(ctx.output_path, e1), in = std::filesystem::weakly_canonical(c.base_file, e2);
-    if (!e1 && !e2 && out == in)
-      throw io::InputError("option -output: value '" + ctx.output_path + "' is the base file (-dem_base_file); expected another path");
-  }
-  dem::install_snapshot_handler();
-  const std::vector<dem::V3> base = read_base(c.base_file, c);
-  dem::check_fits_memory(static_cast<long long>(base.size()) + c.n, "-dem_n");
-  dem::System s(c.contact, c.box, c.neighbour);
-  s.set_theta(c.theta);
-  const double z_base = dem::place_flow(s, base, c.n, c.seed);
-  const dem::Derived& d = s.derived();
+void refuse_base_as_output(const Context& ctx, const dem::DemCase& c) {
+  std::error_code e1, e2;
+  const auto out = std::filesystem::weakly_canonical(ctx.output_path, e1), in = std::filesystem::weakly_canonical(c.base_file, e2);
+  if (!e1 && !e2 && out == in)
+    throw io::InputError("option -output: value '" + ctx.output_path + "' is the base file (-dem_base_file); expected another path");
+}
+
+dem::RunConfig run_config(const Context& ctx, const dem::DemCase& c, const cg::Spec& spec, const std::vector<dem::V3>& base,
+                          const dem::Derived& d, double z_base) {
   dem::RunConfig cfg;
   cfg.end_step = dem::steps_for(c.t_end, d.dt);
   cfg.series_every = dem::steps_for(c.series_dt, d.dt);
@@ -230,20 +219,23 @@ int run_fn(Context& ctx) {
   cfg.provenance_case = ctx.case_file;
   cfg.threads = omp_get_max_threads();
   cfg.identity = run_identity(c, spec, base);
-  dem::Series series;
-  std::vector<dem::Observer*> observers;
-  std::unique_ptr<cg::DemObserver> cgo;
-  if (spec.every > 0) {
-    // default top: well above a layer of the case's grains at packing 0.5
-    const double z_max = spec.z_max != 0 ? spec.z_max : z_base + 2.0 + c.n * dem::kMass / (0.5 * c.box.lx * c.box.ly);
-    cgo = std::make_unique<cg::DemObserver>(
-        cg::make_accumulator(spec, c.box.lx, c.box.ly, z_max, spec.every * d.dt, s.gravity()), spec.every,
-        dem::steps_for(spec.t_start, d.dt));
-    observers.push_back(cgo.get());
-  }
-  bool resumed = false;
-  if (!c.fresh) resumed = dem::read_checkpoint(cfg.checkpoint_path, cfg, s, series, observers, nullptr);
-  if (!resumed) s.setup();
+  return cfg;
+}
+
+// The coarse-graining during the run (none where -cg_every is 0).
+std::unique_ptr<cg::DemObserver> cg_observer(const cg::Spec& spec, const dem::DemCase& c, const dem::System& s, double z_base) {
+  if (spec.every <= 0) return nullptr;
+  const dem::Derived& d = s.derived();
+  // default top: well above a layer of the case's grains at packing 0.5
+  const double z_max = spec.z_max != 0 ? spec.z_max : z_base + 2.0 + c.n * dem::kMass / (0.5 * c.box.lx * c.box.ly);
+  return std::make_unique<cg::DemObserver>(
+      cg::make_accumulator(spec, c.box.lx, c.box.ly, z_max, spec.every * d.dt, s.gravity()), spec.every,
+      dem::steps_for(spec.t_start, d.dt));
+}
+
+void print_run_start(const dem::System& s, const dem::DemCase& c, const std::vector<dem::V3>& base, const dem::RunConfig& cfg,
+                     bool resumed) {
+  const dem::Derived& d = s.derived();
   std::printf("dem run: %zu grains (%zu base), box %.4g x %.4g, theta %.3g deg; k_n %.4g, e %.3g (base %.4f), mu %.3g, "
               "k_t/k_n %.4g, gamma_t %.4g; t_c %.5g, dt %.5g; skin %.3g; %d threads\n",
               s.size(), base.size(), c.box.lx, c.box.ly, c.theta, c.contact.kn, c.contact.e, d.e_base, c.contact.mu,
@@ -253,6 +245,46 @@ int run_fn(Context& ctx) {
                 s.time());
   }
   std::fflush(stdout);
+}
+
+void print_run_end(const Context& ctx, const dem::System& s, const std::vector<dem::V3>& base, const cg::DemObserver* cgo,
+                   double z_base) {
+  if (cgo) {
+    // the balance with the flowing grains' weight holds where no base grain is within reach
+    double base_top = -1e300;
+    for (const auto& p : base) base_top = std::max(base_top, p.z);
+    const cg::Accumulator& a = cgo->accumulator();
+    std::printf("dem run: coarse-grained %ld samples in %zu blocks; momentum balance: max |residual| / weight = %.3g\n",
+                a.samples(), a.block_sums().size(), cg::momentum_residual(a, base_top + a.kernel_z().reach()));
+  }
+  const dem::Sample m = dem::measure(s, z_base);
+  std::printf("dem run: done at t = %.4f: KE/N %.5g, u %.5g, h %.4g, phi %.4f, max overlap %.3e\nwrote %s\n",
+              s.time(), m.ke, m.ux, m.height, m.phi, m.max_overlap, ctx.output_path.c_str());
+}
+
+int run_fn(Context& ctx) {
+  dem::DemCase c = read_case(ctx);
+  io::Options co(ctx.comm, "cg_", "Coarse-graining during the run (docs/cg.md)");
+  const cg::Spec spec = cg::read_spec(co);
+  co.end();
+  ctx.check_options(false);
+  if (ctx.help || ctx.rank != 0) return 0;
+  refuse_base_as_output(ctx, c);
+  dem::install_snapshot_handler();
+  const std::vector<dem::V3> base = read_base(c.base_file, c);
+  dem::check_fits_memory(static_cast<long long>(base.size()) + c.n, "-dem_n");
+  dem::System s(c.contact, c.box, c.neighbour);
+  s.set_theta(c.theta);
+  const double z_base = dem::place_flow(s, base, c.n, c.seed);
+  dem::RunConfig cfg = run_config(ctx, c, spec, base, s.derived(), z_base);
+  dem::Series series;
+  std::vector<dem::Observer*> observers;
+  std::unique_ptr<cg::DemObserver> cgo = cg_observer(spec, c, s, z_base);
+  if (cgo) observers.push_back(cgo.get());
+  bool resumed = false;
+  if (!c.fresh) resumed = dem::read_checkpoint(cfg.checkpoint_path, cfg, s, series, observers, nullptr);
+  if (!resumed) s.setup();
+  print_run_start(s, c, base, cfg, resumed);
   dem::install_stop_handlers();  // from here a signal means "checkpoint and stop"; before, nothing was lost
   const dem::RunResult r = dem::run_loop(s, cfg, series, observers);
   if (r.end == dem::RunResult::End::explosion) {
@@ -267,17 +299,7 @@ int run_fn(Context& ctx) {
   }
   dem::write_checkpoint(cfg.checkpoint_path, s, series, observers, cfg);
   write_output(ctx.output_path, s, series, ctx, z_base, cgo.get());
-  if (cgo) {
-    // the balance with the flowing grains' weight holds where no base grain is within reach
-    double base_top = -1e300;
-    for (const auto& p : base) base_top = std::max(base_top, p.z);
-    const cg::Accumulator& a = cgo->accumulator();
-    std::printf("dem run: coarse-grained %ld samples in %zu blocks; momentum balance: max |residual| / weight = %.3g\n",
-                a.samples(), a.block_sums().size(), cg::momentum_residual(a, base_top + a.kernel_z().reach()));
-  }
-  const dem::Sample m = dem::measure(s, z_base);
-  std::printf("dem run: done at t = %.4f: KE/N %.5g, u %.5g, h %.4g, phi %.4f, max overlap %.3e\nwrote %s\n",
-              s.time(), m.ke, m.ux, m.height, m.phi, m.max_overlap, ctx.output_path.c_str());
+  print_run_end(ctx, s, base, cgo.get(), z_base);
   return 0;
 }
 
