@@ -11,6 +11,7 @@
 #include "stripes/io/csv.hpp"
 #include "stripes/io/h5.hpp"
 #include "stripes/stability/onset.hpp"
+#include "stripes/stability/onset_tail.hpp"
 #include "stripes/stability/point_schema.hpp"
 #include "stripes/stability/surface_limit.hpp"
 
@@ -28,6 +29,8 @@ std::shared_ptr<const study::FlowProblem> at_angle(const Problem& p0, const Spec
                                                     s0.follow);
 }
 
+using stability::Tail;
+
 struct Opts {
   double theta_min, theta_max;
   stability::OnsetSettings onset;
@@ -38,51 +41,6 @@ struct Opts {
   std::vector<double> depths;  // of the neutral curve (empty: none)
   Spectral spectral;
 };
-
-// The short-wave tail k → ∞ of model C's surface mode (stability/surface_limit.hpp, docs/model.md
-// §15): its neutral angle θ_∞, and the limit at the bracket's ends.
-struct Tail {
-  bool applies = false;
-  std::string why;  // when it does not apply or θ_∞ was not found
-  double theta_inf = NAN, lo = NAN, hi = NAN;  // [deg]
-  stability::SurfaceLimit at_lo, at_hi;
-};
-
-Tail short_wave_tail(const Problem& p, const stability::Onset& r, double theta_min, stability::Family family) {
-  Tail t;
-  const double d = M_PI / 180.0;
-  if (p.physics.kind != model::Kind::compressible || p.physics.p_min > 0) {
-    t.why = "not model C with P0 = 0: the surface layer has no k^-1/2 limit";
-    return t;
-  }
-  if (family == stability::Family::oscillatory) {
-    t.why = "the limit's mode is real: it says nothing of the oscillatory family";
-    return t;
-  }
-  t.applies = true;
-  try {
-    auto ph = p.physics;
-    ph.theta = r.lo * d;
-    t.at_lo = stability::surface_limit(stability::surface_layer_coefficients(ph));
-    ph.theta = r.hi * d;
-    t.at_hi = stability::surface_limit(stability::surface_layer_coefficients(ph));
-    // θ_∞ from the search's lowest angle to its highest (the capped end): the limit solver loses s₀
-    // within ~0.01° above θ_∞ (docs/model.md §15), so the bracket's own ends may show none.
-    double top = theta_min;
-    for (const auto& m : r.history) top = std::max(top, m.theta);
-    ph.theta = top * d;
-    if (stability::surface_limit(stability::surface_layer_coefficients(ph)).sign > 0) {
-      // 4e-4 deg: the step the extrapolation to s₀ = 0 was validated with (tests/stability/test_surface_limit.cpp).
-      const auto o = stability::surface_limit_onset(p.physics, theta_min * d, top * d, 4e-4 * d);
-      t.theta_inf = o.theta / d, t.lo = o.lo / d, t.hi = o.hi / d;
-    } else {
-      t.why = "no growing limit mode at " + std::to_string(top) + " deg, the search's highest angle";
-    }
-  } catch (const std::exception& e) {
-    t.why = e.what();
-  }
-  return t;
-}
 
 // The neutral curve θ_c(h): the whole search at each depth; a depth without an onset in the range
 // keeps NaN and its reason.
@@ -383,7 +341,7 @@ OnsetStudy compute(const Problem& p, const Opts& op) {
   OnsetStudy y;
   const auto at = dispersion_at(p, op.spectral);
   y.r = stability::find_onset(at, op.theta_min, op.theta_max, op.onset);
-  y.tail = short_wave_tail(p, y.r, op.theta_min, op.spectral.settings.family);
+  y.tail = stability::short_wave_tail(p.physics, y.r, op.theta_min, op.spectral.settings.family);
   y.at_c = at_angle(p, op.spectral, y.r.theta_c);
   width_modes(p, op, y);
   if (op.branches.ranks > 0) y.br = stability::find_branches(at, op.theta_min, op.theta_max, op.branches);
