@@ -44,24 +44,12 @@ SteadyFields unpack(const ColumnModel& m, const Eigen::VectorXd& q, const Frame&
 
 Vector<double> row3(const Eigen::MatrixXd& M, int i) { return {M(i, 0), M(i, 1), M(i, 2)}; }
 
-// The tensor whose components 3a + b are the columns of S (values at the flux points), taken to
-// the surface by the row w (the extrapolation or its z-derivative).
-Tensor<double> at_surface(const Eigen::RowVectorXd& w, const Eigen::MatrixXd& S) {
-  Tensor<double> t{};
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) t[a][b] = (w * S.col(3 * a + b)).value();
-  return t;
-}
-
 // σ_iz (i = x, y, z) from the 3a + b columns of S: what ∇·σ of a z-dependent state needs.
 Eigen::MatrixXd z_columns(const Eigen::MatrixXd& S) {
   Eigen::MatrixXd Z(S.rows(), 3);
   for (int i = 0; i < 3; ++i) Z.col(i) = S.col(3 * i + 2);
   return Z;
 }
-
-// The flat surface of a steady state: η = ∂x η = ∂y η = 0.
-constexpr std::array<double, 2> flat{0.0, 0.0};
 
 }  // namespace
 
@@ -85,6 +73,10 @@ ColumnModel::ColumnModel(Physics physics, column::Column column)
     : ph_(std::move(physics)), col_(std::move(column)) {
   lay_.nn = col_.n_nodes();
   lay_.nf = col_.n_flux();
+  bcs_ = column_boundaries(ph_, col_);
+  taken_.assign(lay_.size(), false);
+  for (const auto& b : bcs_)
+    for (int r : boundary_rows(b, lay_)) taken_[r] = true;
 }
 
 Eigen::VectorXd ColumnModel::phi_flux(const Eigen::VectorXd& q) const {
@@ -158,22 +150,18 @@ Eigen::VectorXd ColumnModel::steady_residual(const Eigen::VectorXd& q, const Fra
   const Eigen::VectorXd phif = phi_flux(q);
 
   Eigen::VectorXd R(lay_.steady_size());
-  const auto traction = surface_traction_residual<double>(at_surface(col_.flux_to_surface(), sig),
-                                                          at_surface(col_.flux_to_surface_dz(), sig), 0.0, flat);
-  for (int i = 0; i < 3; ++i) {
-    R(lay_.vel(i, 0)) = f.u_n(0, i);  // no slip
-    R(lay_.vel(i, nn - 1)) = traction[i];
-  }
-  for (int j = 1; j < nn - 1; ++j) {
+  for (const auto& b : bcs_) steady_boundary_rows(b, {col_, f.u_n, sig, f.s}, lay_, R);
+  for (int j = 0; j < nn; ++j) {
+    if (momentum_taken(j)) continue;
     const auto r = momentum_residual<double>(ph_, row3(f.u_n, j), z_gradient<double>(row3(f.du_n, j)), {0, 0, 0},
                                              phin(j), row3(div, j));
-    for (int i = 0; i < 3; ++i) R(lay_.vel(i, j)) = r[i];
+    for (int i = 0; i < 3; ++i)
+      if (!taken_[lay_.vel(i, j)]) R(lay_.vel(i, j)) = r[i];
   }
-  const int closed = closed_flux_point();
   for (int m = 0; m < nf; ++m)
-    R(lay_.scalar(m)) = m == closed ? top_closure_residual<double>(f.s(m), (col_.flux_top_from_below() * f.s).value())
-                                    : mass_residual<double>(ph_, row3(f.u_f, m), z_gradient<double>(row3(f.du_f, m)),
-                                                            phif(m), {0.0, 0.0, f.ds(m)}, 0.0);
+    if (!taken_[lay_.scalar(m)])
+      R(lay_.scalar(m)) = mass_residual<double>(ph_, row3(f.u_f, m), z_gradient<double>(row3(f.du_f, m)), phif(m),
+                                                {0.0, 0.0, f.ds(m)}, 0.0);
   return R;
 }
 
@@ -219,7 +207,7 @@ Tangent::Tangent(const ColumnModel& model, const Eigen::VectorXd& q0, const Fram
   Jm_.resize(L.nn);
   for (int j = 0; j < L.nn; ++j) {
     Jm_[j].setZero();
-    if (j == 0 || j == L.nn - 1) continue;  // boundary rows
+    if (model.momentum_taken(j)) continue;
     using M = MomentumSlots;
     using D = Dual<M::count>;
     Vector<D> u{}, ut{}, dv{};
@@ -235,38 +223,7 @@ Tangent::Tangent(const ColumnModel& model, const Eigen::VectorXd& q0, const Fram
       for (int k = 0; k < M::count; ++k) Jm_[j](i, k) = r[i].d[k];
   }
 
-  {  // Traction at the flat surface.
-    using T = TractionSlots;
-    using D = Dual<T::count>;
-    const Tensor<double> sh = at_surface(col.flux_to_surface(), sig), dsh = at_surface(col.flux_to_surface_dz(), sig);
-    Tensor<D> sd{}, dsd{};
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        sd[a][b] = D::variable(sh[a][b], T::sigma(a, b));
-        dsd[a][b] = D::variable(dsh[a][b], T::dz_sigma(a, b));
-      }
-    const auto r = surface_traction_residual<D>(sd, dsd, D::variable(0.0, T::eta),
-                                                {D::variable(0.0, T::grad_eta(0)), D::variable(0.0, T::grad_eta(1))});
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < T::count; ++k) Jt_(i, k) = r[i].d[k];
-  }
-  {  // Top closure of model C's φ.
-    using CL = ClosureSlots;
-    using D = Dual<CL::count>;
-    const int m = model.closed_flux_point();
-    const double s_top = m >= 0 ? f.s(m) : 0.0, pred = m >= 0 ? (col.flux_top_from_below() * f.s).value() : 0.0;
-    const D r = top_closure_residual<D>(D::variable(s_top, CL::phi), D::variable(pred, CL::predicted));
-    for (int k = 0; k < CL::count; ++k) Jcl_(0, k) = r.d[k];
-  }
-  {  // Kinematic condition at the surface node.
-    using K = KinematicSlots;
-    using D = Dual<K::count>;
-    Vector<D> u{};
-    for (int a = 0; a < 3; ++a) u[a] = D::variable(f.u_n(L.nn - 1, a), K::u(a));
-    const D r = kinematic_residual<D>(u, D::variable(0.0, K::eta_t),
-                                      {D::variable(0.0, K::grad_eta(0)), D::variable(0.0, K::grad_eta(1))});
-    for (int k = 0; k < K::count; ++k) Jk_(0, k) = r.d[k];
-  }
+  for (const auto& b : model.boundaries()) Jb_.push_back(boundary_tangent(b, {col, f.u_n, sig, f.s}));
 }
 
 std::vector<Eigen::MatrixXcd> Tangent::stress_rows(double kx, double ky) const {
@@ -318,9 +275,10 @@ void Tangent::assemble(double kx, double ky, Eigen::MatrixXcd& J, Eigen::MatrixX
 
   // Momentum at interior nodes.
   using M = MomentumSlots;
-  for (int j = 1; j < nn - 1; ++j)
+  for (int j = 0; j < nn; ++j)
     for (int i = 0; i < 3; ++i) {
       const int row = L.vel(i, j);
+      if (model_.boundary_row(row)) continue;
       const auto& Jm = Jm_[j];
       for (int cidx = 0; cidx < 3; ++cidx) {
         J(row, L.vel(cidx, j)) += Jm(i, M::u(cidx));
@@ -335,15 +293,9 @@ void Tangent::assemble(double kx, double ky, Eigen::MatrixXcd& J, Eigen::MatrixX
 
   // Mass / continuity at the flux points.
   using C = MassSlots;
-  const int closed = model_.closed_flux_point();
   for (int m = 0; m < nf; ++m) {
     const int row = L.scalar(m);
-    if (m == closed) {
-      using CL = ClosureSlots;
-      J(row, L.scalar(m)) += Jcl_(0, CL::phi);
-      J.row(row).segment(L.scalar(0), nf) += Jcl_(0, CL::predicted) * col.flux_top_from_below().cast<cplx>();
-      continue;
-    }
+    if (model_.boundary_row(row)) continue;
     const auto& Jc = Jc_[m];
     for (int cidx = 0; cidx < 3; ++cidx) {
       J.row(row).segment(L.vel(cidx, 0), nn) += Jc(0, C::u(cidx)) * n2f.row(m);
@@ -358,28 +310,9 @@ void Tangent::assemble(double kx, double ky, Eigen::MatrixXcd& J, Eigen::MatrixX
     }
   }
 
-  // No slip at the base.
-  for (int i = 0; i < 3; ++i) J(L.vel(i, 0), L.vel(i, 0)) = 1.0;
-
-  // Traction on the deflected surface: δσ and δ(∂z σ) at z = h are the flux rows extrapolated.
-  using T = TractionSlots;
-  const Eigen::RowVectorXcd f2s = col.flux_to_surface().cast<cplx>(), f2s_dz = col.flux_to_surface_dz().cast<cplx>();
-  for (int i = 0; i < 3; ++i) {
-    const int row = L.vel(i, nn - 1);
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        if (Jt_(i, T::sigma(a, b)) != 0.0) J.row(row) += Jt_(i, T::sigma(a, b)) * (f2s * sig[3 * a + b]);
-        if (Jt_(i, T::dz_sigma(a, b)) != 0.0) J.row(row) += Jt_(i, T::dz_sigma(a, b)) * (f2s_dz * sig[3 * a + b]);
-      }
-    J(row, L.eta()) += Jt_(i, T::eta) + Jt_(i, T::grad_eta(0)) * ikx + Jt_(i, T::grad_eta(1)) * iky;
-  }
-
-  // Kinematic condition.
-  using K = KinematicSlots;
-  const int kin = L.eta();
-  for (int cidx = 0; cidx < 3; ++cidx) J(kin, L.vel(cidx, nn - 1)) += Jk_(0, K::u(cidx));
-  J(kin, L.eta()) += Jk_(0, K::grad_eta(0)) * ikx + Jk_(0, K::grad_eta(1)) * iky;
-  B(kin, L.eta()) += Jk_(0, K::eta_t);
+  const BoundarySymbols symbols{L, col, sig, {ikx, iky}};
+  const auto& bcs = model_.boundaries();
+  for (std::size_t b = 0; b < bcs.size(); ++b) assemble_boundary(bcs[b], Jb_[b], symbols, J, B);
 }
 
 }  // namespace stripes::model

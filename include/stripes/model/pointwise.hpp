@@ -4,11 +4,13 @@
 //   momentum (column nodes):  φ (∂t u + (∇u) u) − ∇·σ − φ g
 //   mass (flux points):       N, I: ∇·u        C: ∂t φ + u·∇φ + φ ∇·u, except at the top flux point:
 //   top closure (C):          φ − (φ predicted from the flux points below)
+//   no slip (base node):      u
 //   traction (surface node):  σ(h + η) n,  n = (−∂x η, −∂y η, 1)
 //   kinematic (surface):      ∂t η + u ∂x η + v ∂y η − w
 // ∇·σ, and σ and ∂z σ at the surface, are inputs: the column computes them from σ at the flux points.
 //
-// Each function's *Slots struct names where its inputs sit in the derivative vector of the Dual
+// Which point each holds at is declared in boundary.hpp (the boundary conditions) and residual.cpp
+// (the interior). Each function's *Slots struct names where its inputs sit in the derivative vector of the Dual
 // that differentiates it (Tangent seeds the inputs there and reads the tangent back from there).
 #include <array>
 
@@ -62,6 +64,12 @@ struct ClosureSlots {
   static constexpr int count = 2;
 };
 
+// no_slip_residual(u).
+struct NoSlipSlots {
+  static constexpr int u(int c) { return c; }
+  static constexpr int count = 3;
+};
+
 // kinematic_residual(u at the surface, ∂t η, (∂x η, ∂y η)).
 struct KinematicSlots {
   static constexpr int u(int c) { return c; }
@@ -112,6 +120,12 @@ Vector<T> surface_traction_residual(const Tensor<T>& sigma, const Tensor<T>& dz_
     for (int j = 0; j < 3; ++j) r[i] = r[i] + (sigma[i][j] + eta * dz_sigma[i][j]) * n[j];
   }
   return r;
+}
+
+// The grains at the rough base are at rest: u is absolute (a frame's velocity included).
+template <class T>
+Vector<T> no_slip_residual(const Vector<T>& u) {
+  return u;
 }
 
 // The surface moves with the grains: ∂t η + u ∂x η + v ∂y η = w, with u the velocity of the surface

@@ -11,6 +11,7 @@
 #include <array>
 
 #include "stripes/column/column.hpp"
+#include "stripes/model/boundary.hpp"
 #include "stripes/model/layout.hpp"
 #include "stripes/model/physics.hpp"
 #include "stripes/model/pointwise.hpp"
@@ -30,9 +31,13 @@ class ColumnModel {
   const Physics& physics() const { return ph_; }
   const column::Column& column() const { return col_; }
   const Layout& layout() const { return lay_; }
-  // The flux point whose scalar row is the top closure instead of mass (model C: φ there continues
-  // the field below, pointwise.hpp); -1 where every flux point has its mass row.
-  int closed_flux_point() const { return ph_.kind == Kind::compressible ? lay_.nf - 1 : -1; }
+  // The boundary conditions (boundary.hpp), and the rows they take from the interior equations.
+  const std::vector<Boundary>& boundaries() const { return bcs_; }
+  bool boundary_row(int row) const { return taken_[row]; }
+  // Whether boundary conditions take every momentum row of a node (no momentum to evaluate there).
+  bool momentum_taken(int node) const {
+    return taken_[lay_.vel(0, node)] && taken_[lay_.vel(1, node)] && taken_[lay_.vel(2, node)];
+  }
 
   // q: the steady unknowns (u, v, w at nodes; s at flux points). Throws std::domain_error where the
   // state leaves the laws' domain (γ̇ <= 0 or p <= 0 at a flux point).
@@ -53,6 +58,8 @@ class ColumnModel {
   Physics ph_;
   column::Column col_;
   Layout lay_;
+  std::vector<Boundary> bcs_;
+  std::vector<bool> taken_;  // per equation row
 };
 
 class Tangent {
@@ -67,13 +74,12 @@ class Tangent {
  private:
   const ColumnModel& model_;
   // Pointwise tangents, columns as in the *Slots of pointwise.hpp: stress at flux points (9 rows,
-  // 3a + b), momentum at nodes, mass at flux points, traction and kinematic condition at the surface.
+  // 3a + b), momentum at nodes, mass at flux points, and each boundary condition of the model's
+  // (model.boundaries(), in that order).
   std::vector<Eigen::Matrix<double, 9, StressSlots::count>> Js_;
   std::vector<Eigen::Matrix<double, 3, MomentumSlots::count>> Jm_;
   std::vector<Eigen::Matrix<double, 1, MassSlots::count>> Jc_;
-  Eigen::Matrix<double, 3, TractionSlots::count> Jt_;
-  Eigen::Matrix<double, 1, KinematicSlots::count> Jk_;
-  Eigen::Matrix<double, 1, ClosureSlots::count> Jcl_;
+  std::vector<Eigen::MatrixXd> Jb_;
 };
 
 }  // namespace stripes::model
