@@ -185,11 +185,10 @@ int stripes_fn(Context& ctx) {
     std::vector<double> tb, phi, u;
     for (std::size_t b = yz_every - 1; b < B; b += yz_every) {
       tb.push_back(p.t[b]);
-      const double n = static_cast<double>(a.block_samples()[b]);
       for (std::size_t c = 0; c < C; ++c) {
-        const double rho = a.block_sums()[b][c * cg::raw::count + cg::raw::rho] / n;
-        phi.push_back(rho);
-        u.push_back(rho > 0 ? a.block_sums()[b][c * cg::raw::count + cg::raw::p] / n / rho : 0.0);
+        const cg::CellSums s(a.block_sums()[b], static_cast<int>(c), a.block_samples()[b], cg::CellSums::Mean::quotient);
+        phi.push_back(s.density());
+        u.push_back(s.velocity()[0]);
       }
     }
     std::vector<double> z(gr.nz);

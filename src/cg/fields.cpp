@@ -1,5 +1,6 @@
 #include "stripes/cg/fields.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,11 +41,14 @@ void Accumulator::add(const Frame& fr) {
     coords_.point(g.x.y, g.x.z, 1.0, [&](int c, double psi) {
       double* o = F + static_cast<std::size_t>(c) * raw::count;
       const double mp = m * psi;
-      o[raw::rho] += mp;
-      o[raw::p] += mp * v.x, o[raw::p + 1] += mp * v.y, o[raw::p + 2] += mp * v.z;
-      o[raw::M] += mp * v.x * v.x, o[raw::M + 1] += mp * v.y * v.y, o[raw::M + 2] += mp * v.z * v.z;
-      o[raw::M + 3] += mp * v.x * v.y, o[raw::M + 4] += mp * v.x * v.z, o[raw::M + 5] += mp * v.y * v.z;
-      o[raw::L] += mp * w.x, o[raw::L + 1] += mp * w.y, o[raw::L + 2] += mp * w.z;
+      o[raw::slot<raw::Density>()] += mp;
+      double* p = o + raw::slot<raw::Momentum>();
+      p[0] += mp * v.x, p[1] += mp * v.y, p[2] += mp * v.z;
+      double* M = o + raw::slot<raw::MomentumFlux>();
+      M[0] += mp * v.x * v.x, M[1] += mp * v.y * v.y, M[2] += mp * v.z * v.z;
+      M[3] += mp * v.x * v.y, M[4] += mp * v.x * v.z, M[5] += mp * v.y * v.z;
+      double* L = o + raw::slot<raw::AngularMomentum>();
+      L[0] += mp * w.x, L[1] += mp * w.y, L[2] += mp * w.z;
     });
   }
   const Grid& gd = coords_.grid();
@@ -53,14 +57,14 @@ void Accumulator::add(const Frame& fr) {
   for (const Grain& g : fr.grains) {
     if (!g.mobile) continue;
     coords_.above(
-        g.x.y, g.x.z, g.m, [&](int c, double w) { F[static_cast<std::size_t>(c) * raw::count + raw::W] += w; },
+        g.x.y, g.x.z, g.m, [&](int c, double w) { F[static_cast<std::size_t>(c) * raw::count + raw::slot<raw::MassAbove>()] += w; },
         [&](int k, int j, double w) { full[gd.cell(k, j)] += w; });
   }
   for (int j = 0; j < gd.ny; ++j) {  // nodes below a grain's reach hold all of its mass
     double acc = 0;
     for (int k = gd.nz - 1; k >= 0; --k) {
       acc += full[gd.cell(k, j)];
-      F[static_cast<std::size_t>(gd.cell(k, j)) * raw::count + raw::W] += acc;
+      F[static_cast<std::size_t>(gd.cell(k, j)) * raw::count + raw::slot<raw::MassAbove>()] += acc;
     }
   }
   for (const Contact& k : fr.contacts) {
@@ -69,7 +73,7 @@ void Accumulator::add(const Frame& fr) {
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) fxr[3 * a + b] = -fr_[a] * rr[b];
     coords_.branch(k.xi, k.r, [&](int c, double psi) {
-      double* o = F + static_cast<std::size_t>(c) * raw::count + raw::C;
+      double* o = F + static_cast<std::size_t>(c) * raw::count + raw::slot<raw::ContactStress>();
       for (int q = 0; q < 9; ++q) o[q] += psi * fxr[q];
     });
   }
@@ -90,29 +94,16 @@ Fields derive(const std::vector<double>& sum, long samples, int cells) {
   f.u.assign(3 * cells, 0.0), f.spin.assign(3 * cells, 0.0);
   f.stress_contact.assign(9 * cells, 0.0), f.stress_kinetic.assign(9 * cells, 0.0), f.stress.assign(9 * cells, 0.0);
   if (samples <= 0) return f;
-  const double inv = 1.0 / static_cast<double>(samples);
-  // symmetric index of (a, b) in the M block
-  static constexpr int sym[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
   for (int c = 0; c < cells; ++c) {
-    const double* s = sum.data() + static_cast<std::size_t>(c) * raw::count;
-    const double rho = s[raw::rho] * inv;
-    f.phi[c] = rho;  // rho_s = 1
-    f.mass_above[c] = s[raw::W] * inv;
-    double u[3] = {0, 0, 0};
-    if (rho > 0)
-      for (int a = 0; a < 3; ++a) u[a] = s[raw::p + a] * inv / rho, f.spin[3 * c + a] = s[raw::L + a] * inv / rho;
-    for (int a = 0; a < 3; ++a) f.u[3 * c + a] = u[a];
-    double tr = 0;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        const int q = 9 * c + 3 * a + b;
-        const double kin = rho > 0 ? -(s[raw::M + sym[a][b]] * inv - rho * u[a] * u[b]) : 0.0;
-        f.stress_kinetic[q] = kin;
-        f.stress_contact[q] = s[raw::C + 3 * a + b] * inv;
-        f.stress[q] = kin + f.stress_contact[q];
-        if (a == b) tr += kin;
-      }
-    f.temperature[c] = rho > 0 ? -tr / (3 * rho) : 0.0;
+    const CellSums s(sum, c, samples);
+    f.phi[c] = s.density();
+    f.mass_above[c] = s.mass_above();
+    const std::array<double, 3> u = s.velocity(), w = s.spin();
+    const std::array<double, 9> kin = s.kinetic_stress(), con = s.contact_stress();
+    for (int a = 0; a < 3; ++a) f.u[3 * c + a] = u[a], f.spin[3 * c + a] = w[a];
+    for (int q = 0; q < 9; ++q)
+      f.stress_kinetic[9 * c + q] = kin[q], f.stress_contact[9 * c + q] = con[q], f.stress[9 * c + q] = kin[q] + con[q];
+    f.temperature[c] = s.temperature(kin);
   }
   return f;
 }

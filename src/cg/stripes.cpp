@@ -73,13 +73,11 @@ StripeProfiles stripe_profiles(const Accumulator& a, double t_first, const Strip
   std::vector<double> rho(g.nz), px(g.nz);
   p.t = block_mid_times(a, t_first);
   for (int b = 0; b < p.blocks; ++b) {
-    const double ns = static_cast<double>(a.block_samples()[b]);
-    const std::vector<double>& sum = a.block_sums()[b];
     for (int j = 0; j < g.ny; ++j) {
       double top = 0, mass = 0;
       for (int k = 0; k < g.nz; ++k) {
-        const std::size_t c = static_cast<std::size_t>(g.cell(k, j)) * raw::count;
-        rho[k] = sum[c + raw::rho] / ns, px[k] = sum[c + raw::p] / ns;
+        const CellSums c(a.block_sums()[b], g.cell(k, j), a.block_samples()[b], CellSums::Mean::quotient);
+        rho[k] = c.density(), px[k] = c.momentum(0);
         top = std::max(top, rho[k]), mass += rho[k] * g.dz;
       }
       // surface: the crossing of the threshold above the highest node that reaches it

@@ -96,10 +96,10 @@ TEST(CgKernel, MassMomentumAndVirialConserved) {
       // Lucy two grid spacings wide, the Gaussian's sigma one: their sampling errors (delta: none)
       const Accumulator a = accumulate(f, co, t, 0.0, 0.0, t == Kernel::Type::lucy ? 2.0 : 1.0);
       const double tol = t == Kernel::Type::delta ? 1e-12 : 1e-3;
-      EXPECT_NEAR(total(a, raw::rho), mass, tol * mass) << Kernel(t, 1).name();
-      EXPECT_NEAR(total(a, raw::p), px, tol * abs_p);
-      EXPECT_NEAR(total(a, raw::C + 2), vir_xz, tol * abs_v);
-      EXPECT_NEAR(total(a, raw::C + 8), vir_zz, tol * abs_v);
+      EXPECT_NEAR(total(a, raw::slot<raw::Density>()), mass, tol * mass) << Kernel(t, 1).name();
+      EXPECT_NEAR(total(a, raw::slot<raw::Momentum>()), px, tol * abs_p);
+      EXPECT_NEAR(total(a, raw::slot<raw::ContactStress>(2)), vir_xz, tol * abs_v);
+      EXPECT_NEAR(total(a, raw::slot<raw::ContactStress>(8)), vir_zz, tol * abs_v);
     }
 }
 
@@ -125,7 +125,7 @@ TEST(CgKernel, BranchIntegralMatchesBruteForce) {
           q += kz(g.z(k) - (xi.z - s * r.z)) * ky(dy) / m;
         }
         const double expect = r.z * q / g.lx;
-        const double got = a.sum()[static_cast<std::size_t>(g.cell(k, j)) * raw::count + raw::C + 8];
+        const double got = a.sum()[static_cast<std::size_t>(g.cell(k, j)) * raw::count + raw::slot<raw::ContactStress>(8)];
         worst = std::max(worst, std::fabs(got - expect)), peak = std::max(peak, std::fabs(expect));
       }
     EXPECT_GT(peak, 0.1);
@@ -142,7 +142,8 @@ TEST(CgKernel, InvariantUnderAFractionalGridShift) {
   const Accumulator b = accumulate(f, Grid::Coords::yz, Kernel::Type::delta, 0.0, 0.37 * 0.5);
   const Grid& g = a.grid();
   ASSERT_EQ(g.ny, 10);
-  for (int comp : {raw::rho, raw::p, raw::M + 4, raw::C + 2, raw::C + 8, raw::W})
+  for (int comp : {raw::slot<raw::Density>(), raw::slot<raw::Momentum>(), raw::slot<raw::MomentumFlux>(4),
+                   raw::slot<raw::ContactStress>(2), raw::slot<raw::ContactStress>(8), raw::slot<raw::MassAbove>()})
     for (int k = 0; k < g.nz; ++k) {
       double sa = 0, sb = 0, scale = 0;
       for (int j = 0; j < g.ny; ++j) {
@@ -153,7 +154,7 @@ TEST(CgKernel, InvariantUnderAFractionalGridShift) {
     }
   const Accumulator c = accumulate(f, Grid::Coords::z, Kernel::Type::delta, 0.0, 0.0);
   const Accumulator d = accumulate(f, Grid::Coords::z, Kernel::Type::delta, 0.063, 0.0);
-  for (int comp : {raw::rho, raw::C + 8}) {
+  for (int comp : {raw::slot<raw::Density>(), raw::slot<raw::ContactStress>(8)}) {
     double m0c = 0, m0d = 0, m1c = 0, m1d = 0;
     for (int k = 0; k < c.grid().nz; ++k) {
       const double vc = c.sum()[static_cast<std::size_t>(k) * raw::count + comp];
@@ -161,7 +162,7 @@ TEST(CgKernel, InvariantUnderAFractionalGridShift) {
       m0c += vc, m0d += vd, m1c += vc * c.grid().z(k), m1d += vd * d.grid().z(k);
     }
     EXPECT_NEAR(m0c, m0d, 1e-12 * std::fabs(m0c));
-    if (comp == raw::rho) EXPECT_NEAR(m1c, m1d, 1e-12 * std::fabs(m1c));  // the centre of mass
+    if (comp == raw::slot<raw::Density>()) EXPECT_NEAR(m1c, m1d, 1e-12 * std::fabs(m1c));  // the centre of mass
   }
 }
 
@@ -178,7 +179,7 @@ TEST(CgKernel, MassAboveIsTheSmoothedMassOverTheNode) {
       for (int k = 0; k < g.nz; ++k) {
         double expect = 0, got = 0;
         for (const Grain& gr : f.grains) expect += gr.m * kz.cdf(gr.x.z - g.z(k)) / (g.lx * g.ly);
-        for (int j = 0; j < g.ny; ++j) got += a.sum()[static_cast<std::size_t>(g.cell(k, j)) * raw::count + raw::W] / g.ny;
+        for (int j = 0; j < g.ny; ++j) got += a.sum()[static_cast<std::size_t>(g.cell(k, j)) * raw::count + raw::slot<raw::MassAbove>()] / g.ny;
         // y-average of the y kernel: exact for the hat, the sampling error for the others
         EXPECT_NEAR(got, expect, (t == Kernel::Type::delta || co == Grid::Coords::z ? 1e-12 : 1e-3) * (1 + expect));
       }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stripes/cg/grid.hpp"
+#include "stripes/cg/sums.hpp"
 
 namespace stripes::io {
 class H5File;
@@ -32,15 +33,7 @@ struct Frame {
   std::vector<Contact> contacts;
 };
 
-// The raw sums per node, in this order (kRaw numbers per cell):
-//   rho = sum m psi;  p_a = sum m v_a psi;  M_ab = sum m v_a v_b psi (xx yy zz xy xz yz);
-//   C_ab = -sum f_a r_b int psi ds (9, row-major; the contact stress);  L_a = sum m w_a psi;
-//   W = sum m cdf_z(z_i - z) psi_y: the smoothed mass above the node per area (the integral of rho
-//   from z up), for the momentum balance without a quadrature error.
-namespace raw {
-inline constexpr int rho = 0, p = 1, M = 4, C = 10, L = 19, W = 22, count = 23;
-}
-
+// The raw sums per node: the typed fields of sums.hpp (raw::count numbers per cell).
 class Accumulator {
  public:
   // block: samples per time block (error bars, bootstrap); the last, partial block is kept too.
