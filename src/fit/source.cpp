@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "stripes/fit/draw.hpp"
+
 namespace stripes::fit {
 
 Source::Source(const cg::Accumulator& a, double exclude_base, double exclude_top, const std::vector<double>& block_t,
@@ -69,7 +71,7 @@ void Source::draw(std::mt19937_64& rng, Observations& mu, Observations& phi) con
   std::vector<std::size_t> pick(nb);
   std::vector<int> drawn(nb);
   for (std::size_t i = 0; i < nb; ++i) {
-    pick[i] = std::uniform_int_distribution<std::size_t>(0, nb - 1)(rng);
+    pick[i] = static_cast<std::size_t>(uniform_below(rng, nb));
     drawn[i] = blocks_[pick[i]];
   }
   std::vector<double> me, pe;

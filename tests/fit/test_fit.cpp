@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "stripes/fit/draw.hpp"
 #include "stripes/fit/laws.hpp"
 
 using namespace stripes::fit;
@@ -56,7 +57,7 @@ Fit fit_synthetic(const Family& fam, const Synthetic& s, int reps, std::uint64_t
       fam, data,
       [&](std::mt19937_64& r) {
         std::vector<int> pick(nb);
-        for (int& b : pick) b = static_cast<int>(std::uniform_int_distribution<int>(0, nb - 1)(r));
+        for (int& b : pick) b = static_cast<int>(uniform_below(r, nb));
         Observations o = s.means(pick);
         // the replicate weighs by its own block errors: the estimator includes the weights
         return o;

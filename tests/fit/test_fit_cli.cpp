@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "../support/run_command.hpp"
 #include "stripes/io/h5.hpp"
@@ -61,6 +63,30 @@ TEST(FitCli, ScatterAndARheologyBlockACaseReads) {
   const std::string y = slurp(block);
   for (const char* key : {"rheology:", "mu_law: poly", "mu_poly: ", "mu_range: ", "phi_law: linear", "phi_max: "})
     EXPECT_NE(y.find(key), std::string::npos) << key << "\n" << y;
+  // the block is the fitted law: mu_poly and mu_range are /fit/mu_poly3's q and I-range at ten digits
+  {
+    io::H5File h(out, io::H5File::Mode::read);
+    std::vector<double> want = h.read_doubles("/fit/mu_poly3/q");
+    const double range[2] = {h.read_attr_double("/fit/mu_poly3", "I_min"), h.read_attr_double("/fit/mu_poly3", "I_max")};
+    auto numbers = [&](const std::string& key) {
+      const std::size_t at = y.find(key);
+      std::vector<double> v;
+      if (at == std::string::npos) return v;
+      std::istringstream in(y.substr(at + key.size(), y.find('\n', at) - at - key.size()));
+      for (std::string w; std::getline(in, w, ',');) v.push_back(std::strtod(w.c_str(), nullptr));
+      return v;
+    };
+    auto ten = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.10g", x);
+      return std::strtod(b, nullptr);
+    };
+    const std::vector<double> got = numbers("mu_poly: "), got_range = numbers("mu_range: ");
+    ASSERT_EQ(got.size(), want.size()) << y;
+    for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(got[i], ten(want[i])) << i;
+    ASSERT_EQ(got_range.size(), 2u) << y;
+    for (int i = 0; i < 2; ++i) EXPECT_EQ(got_range[i], ten(range[i])) << i;
+  }
   // a case made of the block alone is read by the rheology command
   ASSERT_EQ(sh("rheology " + block + " -flow_model C -output " + (dir / "r.h5").string(), dir / "r.log"), 0)
       << slurp(dir / "r.log");

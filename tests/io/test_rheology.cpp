@@ -180,17 +180,31 @@ TEST(RheologyYaml, TheFitsTenDigitsAreAFixedPoint) {
   }
 }
 
-TEST(RheologyYaml, TheShippedCalibrationIsWhatTheWriterWrites) {
-  // cases/calibration/rheology.yaml (written by `stripes fit`, make.sh): its block read as the
-  // solver reads it and written again is the file's block, byte for byte.
-  const std::string path = std::string(STRIPES_SOURCE_DIR) + "/cases/calibration/rheology.yaml";
-  std::ifstream in(path);
-  std::string block;
-  bool on = false;
-  for (std::string l; std::getline(in, l);)
-    if (on || (on = l == "rheology:")) block += l + "\n";
-  ASSERT_FALSE(block.empty());
-  EXPECT_EQ(yaml_of(read_back(path, Kind::compressible), 10), block);
+TEST(RheologyYaml, TheShippedFitsAreWhatTheWriterWrites) {
+  // Every block `stripes fit` wrote and a case ships (cases/calibration/make.sh,
+  // cases/stripes/striped_fit/make.sh): read as the solver reads it and written again, the block is
+  // the file's, byte for byte; and the cases that copied them hold the same block.
+  auto block_of = [](const std::string& path) {
+    std::ifstream in(path);
+    std::string block;
+    bool on = false;
+    for (std::string l; std::getline(in, l);) {
+      if (on && l.rfind("  ", 0) != 0) break;
+      if (on || (on = l == "rheology:")) block += l + "\n";
+    }
+    return block;
+  };
+  const std::string root = std::string(STRIPES_SOURCE_DIR) + "/cases/";
+  for (const char* file :
+       {"calibration/rheology.yaml", "stripes/striped_fit/t34_rheology.yaml", "stripes/striped_fit/t36_w120_rheology.yaml"}) {
+    SCOPED_TRACE(file);
+    const std::string block = block_of(root + file);
+    ASSERT_FALSE(block.empty());
+    EXPECT_EQ(yaml_of(read_back(root + file, Kind::compressible), 10), block);
+  }
+  EXPECT_EQ(block_of(root + "calibration/dem_fitted.yaml"), block_of(root + "calibration/rheology.yaml"));
+  EXPECT_EQ(block_of(root + "stripes/striped_fit/t34.yaml"), block_of(root + "stripes/striped_fit/t34_rheology.yaml"));
+  EXPECT_EQ(block_of(root + "stripes/striped_fit/t36_w120.yaml"), block_of(root + "stripes/striped_fit/t36_w120_rheology.yaml"));
 }
 
 TEST(RheologyYaml, KeysOnlyWhereTheModelReadsThem) {
