@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "stripes/cg/stripes.hpp"
+#include "stripes/cg/sums.hpp"
 
 namespace stripes::cg {
 
@@ -33,11 +34,10 @@ YzFields yz_fields(const Accumulator& a, const std::vector<double>& block_t, lon
   const std::size_t C = static_cast<std::size_t>(a.grid().cells());
   for (std::size_t b = every - 1; b < B; b += every) {
     y.t.push_back(block_t[b]);
-    const double n = static_cast<double>(a.block_samples()[b]);
     for (std::size_t c = 0; c < C; ++c) {
-      const double rho = a.block_sums()[b][c * raw::count + raw::rho] / n;
-      y.phi.push_back(rho);
-      y.u.push_back(rho > 0 ? a.block_sums()[b][c * raw::count + raw::p] / n / rho : 0.0);
+      const CellSums s(a.block_sums()[b], static_cast<int>(c), a.block_samples()[b], CellSums::Mean::quotient);
+      y.phi.push_back(s.density());
+      y.u.push_back(s.velocity()[0]);
     }
   }
   return y;
