@@ -11,15 +11,17 @@ void read_spectral(io::Options& o, const std::string& prefix, const Problem& p, 
   const auto check = static_cast<int>(o.integer(
       "-check_degree", "column degree of the resolution check (default: the first degree >= 3n/4 non-nested with n)",
       def_check, io::int_in(4, 400)));
-  // The layer map's surface rows carry 1/β²: its round-off floor rises fast beyond degree ~70 (k = 100,
-  // δ = 0.149: σ off by 8e-6 at 107 and 134, which agree to 1e-6 with each other), so its ladder stops
-  // at 67 unless asked otherwise.
+  // The layer map's surface rows carry 1/β²: before the base state was kept in the frame of its surface
+  // (model::Frame) its round-off floor rose fast beyond degree ~70 (k = 100, δ = 0.149: σ off by 8e-6 at
+  // 107 and 134, which agreed to 1e-6 with each other). In the frame it is off by 2e-6 at 84 and 107 and
+  // 1e-5 at 134 (docs/numerics.md), so its ladder stops at 107 unless asked otherwise: the bulk modes a
+  // `stable` must account for need those degrees on this map (29.12°, k = 1.78, δ = 1: −0.721 ± 0.09 at 67).
   const bool layer = p.main.model && p.main.model->column().map().map == column::Map::layer;
   const auto max_degree = static_cast<int>(o.integer(
       "-max_degree",
       "largest column degree the automatic refinement may use (default max(n, 140): QZ on row-equilibrated operators "
-      "stays accurate there; max(n, 67) on the layer map, whose round-off rises beyond; docs/numerics.md)",
-      std::max(n, layer ? 67 : 140), io::int_in(8, 400)));
+      "stays accurate there; max(n, 107) on the layer map, whose round-off rises beyond; docs/numerics.md)",
+      std::max(n, layer ? 107 : 140), io::int_in(8, 400)));
   const bool sqrt_map = p.main.model && p.main.model->column().map().map == column::Map::sqrt_surface;
   // Measured on model C's stripe mode (docs/numerics.md): k = 100 converges at degree 52 on it where
   // the sqrt map does not at 134. Not measured for model I's modes.

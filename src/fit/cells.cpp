@@ -26,7 +26,9 @@ std::vector<Cell> cells_of(const cg::Fields& f, const cg::Grid& g) {
       Mat3 s;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) s(a, b) = f.stress[9 * c.index + 3 * a + b];
-      s = 0.5 * (s + s.transpose());  // the symmetric part carries p, tau and mu
+      // the symmetric part carries p, tau and mu; evaluated into a temporary: Eigen would read entries of
+      // s it has already overwritten (aliasing), and sigma_zx = 0.8, sigma_xz = 0 gave mu 0.3, not 0.4
+      s = (0.5 * (s + s.transpose())).eval();
       const Mat3 D = rheology::strain_rate(grad), Dd = rheology::deviator(D), tau = rheology::deviator(s);
       c.p = rheology::pressure(s);
       c.gamma_dot = rheology::gamma_dot(D);

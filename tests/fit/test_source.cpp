@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <random>
 
+#include "stripes/fit/cells.hpp"
 #include "stripes/fit/draw.hpp"
 #include "stripes/fit/source.hpp"
+#include "stripes/rheology/conventions.hpp"
 
 using namespace stripes;
 
@@ -129,3 +131,39 @@ TEST(FitDraw, HighWordOfTheProductAndUniform) {
   for (int c : count) EXPECT_NEAR(c, n / 3.0, 4 * std::sqrt(n * (1 / 3.0) * (2 / 3.0)));
   EXPECT_EQ(fit::uniform_below(r, 1), 0u);
 }
+
+namespace {
+
+// The symmetric part of an asymmetric stress (the contact stress is asymmetric at the coarse-graining
+// scale): fit::cells_of once took it in place, which Eigen evaluated with aliasing, so μ of σ_zx = 0.8,
+// σ_xz = 0 came out 0.3 instead of the symmetric part's 0.4 / P.
+TEST(FitCells, TheSymmetricPartOfAnAsymmetricStress) {
+  const cg::Kernel k(cg::Kernel::Type::delta, kDz);
+  const cg::Grid g = cg::make_grid(cg::Grid::Coords::z, 1, 1, 0, kDz, kNz, 0, 0, k, k);
+  cg::Fields f;
+  f.cells = g.cells();
+  f.phi.assign(f.cells, 0.55);
+  f.u.assign(3 * f.cells, 0.0);
+  f.stress.assign(9 * f.cells, 0.0);
+  for (int c = 0; c < f.cells; ++c) {
+    f.u[3 * c] = kGd * g.z(c);
+    double* s = &f.stress[9 * c];
+    s[0] = s[4] = s[8] = -kP;  // sigma = -P I + the shear part, compressive negative
+    s[3 * 2 + 0] = 0.8;        // sigma_zx only
+  }
+  const auto cells = fit::cells_of(f, g);
+  rheology::Mat3 sym = -kP * rheology::Mat3::Identity(), grad = rheology::Mat3::Zero();
+  sym(0, 2) = sym(2, 0) = 0.4;
+  grad(0, 2) = kGd;
+  const double mu = rheology::friction(sym, rheology::strain_rate(grad));
+  int checked = 0;
+  for (const auto& c : cells) {
+    if (!c.valid) continue;
+    EXPECT_NEAR(c.mu, mu, 1e-14) << "cell " << c.index;
+    EXPECT_NEAR(std::abs(c.mu), 0.4 / kP, 1e-14);
+    ++checked;
+  }
+  EXPECT_EQ(checked, kNz - 2);  // the end nodes have no central difference
+}
+
+}  // namespace
