@@ -11,6 +11,10 @@
 # 2026-12-20, second stop (model C's top closure of phi, the same-side sign rule): jop_h20 (default range,
 # 266 s wall), jop_mub1 (default range, 85 s), jop_slope02, striped_t36_w120, striped_t34 and prediction.csv
 # regenerated; the P_0, neutral-curve and model I files were not rerun (older code's).
+# 2026-12-20, third stop (the base state in the frame of its surface, the families): jop_h20 (974 s wall,
+# heavily loaded machine), jop_h20_stationary (669 s), jop_h20_oscillatory (42 s), jop_mub1 (368 s),
+# jop_slope02, striped_t36_w120, striped_t34 (375 s) and prediction.csv regenerated (out/onset18/ of that
+# stop); the P_0, neutral-curve and model I files were not rerun (older code's).
 # Usage: cases/onset/make.sh [path/to/stripes]   (from the repository root)
 set -e
 BIN=${1:-build/bin/stripes}
@@ -19,6 +23,10 @@ export OMP_NUM_THREADS=1
 # The known case: jop2006 model C, Phi = 0.65 - 0.3 I, mu_b = 0, h = 20.
 JOP="cases/jop2006.yaml -flow_depth 20 -rheology_phi_max 0.65 -rheology_phi_slope 0.3"
 "$BIN" onset $JOP -output $D/jop_h20.h5   # the default range (25-32 deg, capped where steady flow ends)
+# Each branch certified on its own (issue 17): the stationary (real) and the oscillatory (complex) family.
+"$BIN" onset $JOP -onset_family stationary -onset_branches 0 -onset_oblique_kx 0.2 -output $D/jop_h20_stationary.h5
+"$BIN" onset $JOP -onset_family oscillatory -onset_k_min 0.02 -onset_branches 0 -onset_oblique_kx 0.2 \
+  -output $D/jop_h20_oscillatory.h5
 # Neutral curve: the whole search at each depth (no branch scan).
 "$BIN" onset $JOP -onset_theta_min 27 -onset_theta_max 30.8 -onset_branches 0 -onset_oblique_kx 0.2 \
   -onset_depths 10,15,30 -output $D/jop_neutral.h5
