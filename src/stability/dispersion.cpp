@@ -322,11 +322,9 @@ void Dispersion::refine_digits(Point& p) const {
     return;  // no base state on the other ladder: the main ladder's answer stands
   }
   const bool same = std::abs(q.sigma - p.sigma) <= s_.sign_factor * p.error;
+  // Only where both ladders give the same verdict and sign: the point is then q, its digits converged.
   if (q.verdict != Verdict::unstable || !q.converged || q.sign != p.sign || !same) return;
-  const int sign = p.sign;
-  const Verdict verdict = p.verdict;
   p = q;
-  p.sign = sign, p.verdict = verdict;  // the verdict stays the main ladder's (they agree)
   p.layer = other.level(1).model->column().layer();
 }
 

@@ -71,17 +71,16 @@ int FlowProblem::bucket(double k) const {
   return b >= kFirstBucket ? b : 0;
 }
 
-double FlowProblem::layer_at(double k) const {
-  const int b = bucket(k);
-  return b == 0 ? 0.0 : 0.25 * flow_.physics.depth * std::exp2(-0.25 * b);
-}
+double FlowProblem::bucket_layer(int b) const { return b == 0 ? 0.0 : 0.25 * flow_.physics.depth * std::exp2(-0.25 * b); }
+
+double FlowProblem::layer_at(double k) const { return bucket_layer(bucket(k)); }
 
 const stability::Ladder& FlowProblem::ladder_at(double k) const {
   const int b = bucket(k);
   if (b == 0) return ladder_;
   auto& slot = layers_[b];
   if (!slot) {
-    const double layer = layer_at(k);
+    const double layer = bucket_layer(b);
     const int cap = std::max(follow_.max_degree, flow_.main.model->column().degree());
     std::vector<int> degrees;
     for (int d : ladder_.degrees())

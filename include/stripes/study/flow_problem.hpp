@@ -75,6 +75,7 @@ class FlowProblem {
 
  private:
   int bucket(double k) const;
+  double bucket_layer(int b) const;  // δ of bucket b [d]; 0 for the main ladder (b = 0)
   // A level at `degree` on the main column's map (layer 0) or on the layer map of thickness `layer`.
   std::unique_ptr<stability::Level> level(int degree, double layer) const;
   SteadyFlow flow_;
